@@ -1,0 +1,12 @@
+cmake_minimum_required(VERSION 3.12...3.25)
+project(Surface_mesh_spherical_parameterization_Examples)
+
+find_package(Boost REQUIRED COMPONENTS program_options)
+find_package(nlohmann_json 3 REQUIRED)
+
+create_single_source_cgal_program("spherical_parameterize.cpp" NO_TESTING)
+target_link_libraries(spherical_parameterize PRIVATE Surface_mesh_spherical_parameterization
+                      Boost::program_options nlohmann_json::nlohmann_json)
+
+create_single_source_cgal_program("parameterize_sphere.cpp")
+target_link_libraries(parameterize_sphere PRIVATE Surface_mesh_spherical_parameterization)

@@ -1,0 +1,224 @@
+// The command-line tool: maps a closed genus-0 triangle mesh onto the unit sphere and
+// certifies the result, or certifies an embedding made by another program (--verify).
+//
+//   spherical_parameterize [options] INPUT OUTPUT
+//   spherical_parameterize --verify MESH SPHERE
+//
+// Exit code 0 only on a certified success; otherwise a one-line reason on stderr.
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/surface_mesh_spherical_parameterization.h>
+
+#include <boost/program_options.hpp>
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point_3;
+typedef CGAL::Surface_mesh<Point_3> Mesh;
+typedef Mesh::Vertex_index vertex_descriptor;
+namespace SMSP = CGAL::Surface_mesh_spherical_parameterization;
+namespace po = boost::program_options;
+using json = nlohmann::json;
+
+namespace {
+
+std::atomic<bool> interrupted(false);
+void on_interrupt(int) { interrupted = true; }
+
+double seconds_since(std::chrono::steady_clock::time_point t)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+int fail(const std::string& reason)
+{
+  std::cerr << "spherical_parameterize: " << reason << std::endl;
+  return EXIT_FAILURE;
+}
+
+json certificate_json(const SMSP::Certificate& c)
+{
+  return {{"faces", c.faces}, {"positive", c.positive}, {"negative", c.negative},
+          {"degenerate", c.degenerate}, {"invalid_positions", c.invalid_positions},
+          {"degree", c.degree}, {"bijective", c.is_bijective}, {"verdict", c.verdict()}};
+}
+
+json distortion_json(const SMSP::Distortion_measures& d)
+{
+  auto stat = [](const SMSP::Distortion_statistic& s) { return json{{"mean", s.mean}, {"max", s.max}}; };
+  return {{"angle_degrees", stat(d.angle)}, {"area_ratio", stat(d.area)}, {"edge_length_ratio", stat(d.length)}};
+}
+
+void print_certificate(const SMSP::Certificate& c)
+{
+  std::cout << "certificate: " << c.verdict() << " (faces " << c.faces << ": positive " << c.positive
+            << ", negative " << c.negative << ", degenerate " << c.degenerate << "; degree " << c.degree
+            << "; exact orientation predicates)" << std::endl;
+}
+
+bool write_report(const std::string& file, const json& report)
+{
+  if(file.empty()) return true;
+  std::ofstream out(file);
+  out << report.dump(2) << std::endl;
+  return bool(out);
+}
+
+int verify(const std::string& mesh_file, const std::string& sphere_file, const std::string& report_file)
+{
+  Mesh mesh;
+  const SMSP::Validation_report v = SMSP::IO::read_triangle_mesh(mesh_file, mesh);
+  if(!v.is_valid()) return fail(mesh_file + ": " + v.message);
+  std::vector<Point_3> sphere_points;
+  std::vector<std::vector<std::size_t>> sphere_faces, mesh_faces;
+  if(!CGAL::IO::read_polygon_soup(sphere_file, sphere_points, sphere_faces, CGAL::parameters::verbose(false)))
+    return fail(sphere_file + ": " + SMSP::internal::diagnose_unreadable_file(sphere_file).message);
+  std::vector<Point_3> mesh_points;
+  CGAL::IO::read_polygon_soup(mesh_file, mesh_points, mesh_faces, CGAL::parameters::verbose(false));
+  if(sphere_points.size() != mesh_points.size() || sphere_faces != mesh_faces)
+    return fail(sphere_file + ": not the connectivity of " + mesh_file + " (" + std::to_string(sphere_points.size())
+                + " vs " + std::to_string(mesh_points.size()) + " vertices, " + std::to_string(sphere_faces.size())
+                + " vs " + std::to_string(mesh_faces.size()) + " faces, or faces differ)");
+  auto spm = mesh.add_property_map<vertex_descriptor, Point_3>("v:smsp_sphere").first;
+  for(vertex_descriptor u : vertices(mesh)) spm[u] = sphere_points[u.idx()];
+  const SMSP::Certificate c = SMSP::certify_spherical_embedding(mesh, spm);
+  print_certificate(c);
+  json report = {{"status", c.is_bijective ? "OK" : "ERROR_NOT_BIJECTIVE"}, {"mesh", mesh_file},
+                 {"sphere", sphere_file}, {"certificate", certificate_json(c)},
+                 {"distortion", distortion_json(SMSP::measure_distortion(mesh, spm))}};
+  if(!write_report(report_file, report)) return fail("cannot write " + report_file);
+  return c.is_bijective ? EXIT_SUCCESS : fail(c.verdict());
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::string weights_name = "tutte", report_file;
+  std::vector<std::string> files;
+  bool verify_mode = false;
+  po::options_description visible("spherical_parameterize [options] INPUT OUTPUT\n"
+                                  "spherical_parameterize --verify MESH SPHERE\n\n"
+                                  "Maps a closed genus-0 triangle mesh onto the unit sphere (Gotsman, Gu and\n"
+                                  "Sheffer 2003) and certifies it bijective with exact predicates. INPUT: any\n"
+                                  "file CGAL reads (OFF, OBJ, PLY, STL, ...); OUTPUT: the sphere mesh, same vertex\n"
+                                  "order, OFF, OBJ or PLY by extension. Exit code 0 only on a certified success.\n\nOptions");
+  visible.add_options()
+    ("help,h", "print this help")
+    ("weights,w", po::value<std::string>(&weights_name)->default_value("tutte"),
+     "edge weights: tutte | cotangent | inverse-length | authalic")
+    ("report,r", po::value<std::string>(&report_file), "write a JSON report: status, timings, iterations, "
+     "residual, certificate, distortion")
+    ("verify", po::bool_switch(&verify_mode), "certify SPHERE as an embedding of MESH (made by any program)")
+    ("max-seconds", po::value<double>(), "time limit for the solver")
+    ("quiet,q", "no progress output");
+  po::options_description hidden;
+  hidden.add_options()("files", po::value<std::vector<std::string>>(&files));
+  po::options_description all;
+  all.add(visible).add(hidden);
+  po::positional_options_description positional;
+  positional.add("files", -1);
+  po::variables_map vm;
+  try
+  {
+    po::store(po::command_line_parser(argc, argv).options(all).positional(positional).run(), vm);
+    po::notify(vm);
+  }
+  catch(const std::exception& e) { return fail(std::string("bad command line: ") + e.what() + " (see --help)"); }
+  if(vm.count("help")) { std::cout << visible << std::endl; return EXIT_SUCCESS; }
+  if(files.size() != 2) return fail("expected two files, INPUT and OUTPUT (see --help)");
+  if(verify_mode) return verify(files[0], files[1], report_file);
+
+  SMSP::Weight_type weights;
+  if(weights_name == "tutte") weights = SMSP::Weight_type::TUTTE;
+  else if(weights_name == "cotangent") weights = SMSP::Weight_type::COTANGENT;
+  else if(weights_name == "inverse-length") weights = SMSP::Weight_type::INVERSE_LENGTH;
+  else if(weights_name == "authalic") weights = SMSP::Weight_type::AUTHALIC;
+  else return fail("unknown weights '" + weights_name + "' (tutte, cotangent, inverse-length, authalic)");
+
+  const auto start = std::chrono::steady_clock::now();
+  Mesh mesh;
+  const SMSP::Validation_report v = SMSP::IO::read_triangle_mesh(files[0], mesh);
+  const double read_seconds = seconds_since(start);
+  json report = {{"input", files[0]}, {"output", files[1]}, {"weights", weights_name}};
+  if(!v.is_valid())
+  {
+    report["status"] = "error";
+    report["message"] = v.message;
+    write_report(report_file, report);
+    return fail(files[0] + ": " + v.message);
+  }
+
+  std::signal(SIGINT, on_interrupt);
+  const bool quiet = vm.count("quiet") > 0;
+  SMSP::Progress_callback progress = [quiet](const SMSP::Solver_progress& p) {
+    if(!quiet && p.seconds >= 2)
+      std::cerr << "  solving: " << p.sweeps << " sweeps, " << p.newton_iterations << " Newton steps, residual "
+                << p.residual << ", " << p.seconds << " s" << std::endl;
+    return !interrupted;
+  };
+  auto spm = mesh.add_property_map<vertex_descriptor, Point_3>("v:smsp_sphere", Point_3(0, 0, 0)).first;
+  auto wm = mesh.add_property_map<Mesh::Edge_index, double>("e:smsp_weight", 0.).first;
+  const double max_seconds = vm.count("max-seconds") ? vm["max-seconds"].as<double>()
+                                                     : std::numeric_limits<double>::infinity();
+  const SMSP::Parameterization_result r = SMSP::parameterize(
+    mesh, spm,
+    SMSP::weight_type(weights, SMSP::edge_weight_map(wm, SMSP::progress_callback(progress)))
+      .maximum_running_time(max_seconds));
+
+  const auto d0 = std::chrono::steady_clock::now();
+  const SMSP::Distortion_measures distortion = SMSP::measure_distortion(mesh, spm);
+  const double distortion_seconds = seconds_since(d0);
+
+  const auto w0 = std::chrono::steady_clock::now();
+  bool written = false;
+  if(r.validation.is_valid())
+  {
+    Mesh sphere = mesh;
+    for(vertex_descriptor u : vertices(sphere)) sphere.point(u) = spm[u];
+    written = CGAL::IO::write_polygon_mesh(files[1], sphere, CGAL::parameters::stream_precision(17));
+  }
+  const double write_seconds = seconds_since(w0);
+
+  std::cout << files[0] << ": " << num_vertices(mesh) << " vertices, " << num_faces(mesh) << " faces, weights "
+            << weights_name << " (" << r.weights.replaced << " non-positive replaced)" << std::endl;
+  std::cout << "solver: " << r.solver.sweeps << " relaxation sweeps, " << r.solver.newton_iterations
+            << " Newton steps, residual " << r.solver.residual << ", min alpha " << r.solver.min_alpha << std::endl;
+  print_certificate(r.certificate);
+  std::cout << "distortion: angle mean " << distortion.angle.mean << " max " << distortion.angle.max
+            << " deg; area mean " << distortion.area.mean << " max " << distortion.area.max
+            << "; edge length mean " << distortion.length.mean << " max " << distortion.length.max << std::endl;
+  std::cout << "time: " << seconds_since(start) << " s" << std::endl;
+
+  report["status"] = r.is_valid() ? "OK" : "error";
+  report["error_code"] = int(r.status);
+  report["message"] = r.message;
+  report["vertices"] = num_vertices(mesh);
+  report["faces"] = num_faces(mesh);
+  report["weights_replaced"] = r.weights.replaced;
+  report["weights_floor"] = r.weights.floor;
+  report["timings_seconds"] = {{"read_and_check_file", read_seconds}, {"validate", r.timings.validate},
+                               {"weights", r.timings.weights}, {"initial", r.timings.initial},
+                               {"solve", r.timings.solve}, {"certify", r.timings.certify},
+                               {"distortion", distortion_seconds}, {"write", write_seconds},
+                               {"total", seconds_since(start)}};
+  report["iterations"] = {{"relaxation_sweeps", r.solver.sweeps}, {"newton", r.solver.newton_iterations}};
+  report["residual"] = r.solver.residual;
+  report["min_alpha"] = r.solver.min_alpha;
+  report["certificate"] = certificate_json(r.certificate);
+  report["distortion"] = distortion_json(distortion);
+  if(!write_report(report_file, report)) return fail("cannot write " + report_file);
+  if(!r.is_valid()) return fail("NOT CERTIFIED: " + r.message + (written ? " (last iterate written to " + files[1] + ")" : ""));
+  if(!written) return fail("cannot write " + files[1]);
+  return EXIT_SUCCESS;
+}

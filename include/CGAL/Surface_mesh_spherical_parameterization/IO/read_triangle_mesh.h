@@ -1,0 +1,66 @@
+// Copyright (c) 2026 The Surface_mesh_spherical_parameterization authors.
+// This file is part of Surface_mesh_spherical_parameterization, a CGAL-style package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : Surface_mesh_spherical_parameterization developers
+
+#ifndef CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_IO_READ_TRIANGLE_MESH_H
+#define CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_IO_READ_TRIANGLE_MESH_H
+
+/// \file read_triangle_mesh.h
+
+#include <CGAL/Surface_mesh_spherical_parameterization/validate.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/internal/diagnose_file.h>
+
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_spherical_parameterization {
+namespace IO {
+
+/// \ingroup PkgSphericalParameterizationIO
+/// \brief reads a file as a polygon soup, checks it with `validate_polygon_soup()`, and only
+/// if it is a valid closed genus-0 triangle mesh, builds `tm` from it.
+///
+/// Reading goes through `CGAL::IO::read_polygon_soup()` (OFF, OBJ, PLY, STL, TS, VTP, 3MF).
+/// When that reader refuses a file, an ASCII OFF or OBJ file is scanned to name the defect
+/// (non-finite coordinate, index out of range, truncation). The vertex order of the file is kept.
+///
+/// \tparam TriangleMesh a model of `MutableFaceGraph` with an internal point property map
+///
+/// \param filename the file to read
+/// \param tm the output mesh, cleared first; left empty on failure
+/// \return the validation report; `tm` holds the mesh only if its status is `OK`
+template <typename TriangleMesh>
+Validation_report read_triangle_mesh(const std::string& filename, TriangleMesh& tm)
+{
+  typedef typename boost::property_traits<
+    typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type Point;
+  clear(tm);
+  {
+    std::ifstream probe(filename, std::ios::binary);
+    if(!probe)
+      return internal::fail(Validation_report(), ERROR_CANNOT_READ_FILE, "'" + filename + "'");
+    if(probe.peek() == std::ifstream::traits_type::eof())
+      return internal::fail(Validation_report(), ERROR_EMPTY_FILE, "'" + filename + "' has 0 bytes");
+  }
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  if(!CGAL::IO::read_polygon_soup(filename, points, polygons, CGAL::parameters::verbose(false)))
+    return internal::diagnose_unreadable_file(filename);
+  Validation_report r = validate_polygon_soup(points, polygons);
+  if(r.is_valid())
+    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, tm);
+  return r;
+}
+
+} // namespace IO
+} // namespace Surface_mesh_spherical_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_IO_READ_TRIANGLE_MESH_H

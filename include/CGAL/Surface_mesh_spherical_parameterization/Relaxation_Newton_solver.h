@@ -1,0 +1,181 @@
+// Copyright (c) 2026 The Surface_mesh_spherical_parameterization authors.
+// This file is part of Surface_mesh_spherical_parameterization, a CGAL-style package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : Surface_mesh_spherical_parameterization developers
+
+#ifndef CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_RELAXATION_NEWTON_SOLVER_H
+#define CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_RELAXATION_NEWTON_SOLVER_H
+
+/// \file Relaxation_Newton_solver.h
+
+#include <CGAL/Surface_mesh_spherical_parameterization/Solver_report.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/internal/Spherical_system.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/internal/tangent_newton.h>
+
+#include <CGAL/Default.h>
+#include <CGAL/Eigen_solver_traits.h>
+#include <Eigen/SparseLU>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace CGAL {
+namespace Surface_mesh_spherical_parameterization {
+
+/// \ingroup PkgSphericalParameterizationSolvers
+/// \brief solves the 4n equations of Gotsman, Gu and Sheffer by centred relaxation, then Newton.
+///
+/// The globalization is a damped, projected Gauss-Seidel relaxation
+/// x_i <- normalize(x_i/2 + sum_j w_ij x_j / (2 d_i)), each sweep followed by a Mobius
+/// transformation that moves the alpha-weighted centroid back to the origin (which every
+/// solution satisfies; without it the relaxation collapses). When the residual is small,
+/// Riemannian Newton steps on the tangent planes (alpha eliminated, rotation gauge fixed)
+/// converge quadratically; a Newton step is accepted only if it lowers the residual and, when
+/// the current embedding has no inverted face, keeps every face positively oriented (exact test).
+/// If Newton stalls, relaxation resumes. Relaxation converges linearly and may stall or reach a
+/// degenerate solution on meshes with long protrusions: always certify the result.
+///
+/// \tparam SparseLinearAlgebraTraits_d a model of `SparseLinearAlgebraWithFactorTraits_d` for
+///         the symmetric indefinite Newton systems; `%Default` is
+///         `CGAL::Eigen_solver_traits<Eigen::SparseLU<...>>`
+///
+/// \cgalModels `SphericalNonlinearSolver`
+template <typename SparseLinearAlgebraTraits_d = CGAL::Default>
+class Relaxation_Newton_solver
+{
+public:
+#ifndef DOXYGEN_RUNNING
+  typedef typename CGAL::Default::Get<
+    SparseLinearAlgebraTraits_d,
+    CGAL::Eigen_solver_traits<Eigen::SparseLU<CGAL::Eigen_sparse_matrix<double>::EigenType,
+                                              Eigen::COLAMDOrdering<int> > > >::type Linear_solver;
+#else
+  /// the sparse linear solver
+  typedef SparseLinearAlgebraTraits_d Linear_solver;
+#endif
+
+  /// creates a solver with the given limits and linear solver.
+  explicit Relaxation_Newton_solver(const Solver_options& options = Solver_options(),
+                                    const Linear_solver& linear_solver = Linear_solver())
+    : m_options(options), m_linear_solver(linear_solver)
+  {}
+
+  /// the limits and tolerance, to read or change.
+  Solver_options& options() { return m_options; }
+
+  /// solves for the embedding; `spm` holds the start on input and the result on output.
+  ///
+  /// \tparam TriangleMesh a model of `FaceListGraph` and `EdgeListGraph`
+  /// \tparam VertexIndexMap a model of `ReadablePropertyMap` from vertices to indices 0..n-1
+  /// \tparam EdgeWeightMap a model of `ReadablePropertyMap` from edges to positive `double`
+  /// \tparam VertexSphereMap a model of `ReadWritePropertyMap` from vertices to `Point_3`
+  template <typename TriangleMesh, typename VertexIndexMap, typename EdgeWeightMap, typename VertexSphereMap>
+  Solver_report solve(const TriangleMesh& tm, VertexIndexMap vim, EdgeWeightMap wm, VertexSphereMap spm)
+  {
+    typedef typename boost::property_traits<VertexSphereMap>::value_type Point;
+    const internal::Spherical_system s = internal::make_spherical_system(tm, vim, wm);
+    internal::Positions x(s.n);
+    for(auto v : vertices(tm))
+    {
+      const Point& p = get(spm, v);
+      x[get(vim, v)] = Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    }
+    Solver_report r = solve_system(s, x);
+    for(auto v : vertices(tm))
+    {
+      const Eigen::Vector3d& p = x[get(vim, v)];
+      put(spm, v, Point(p[0], p[1], p[2]));
+    }
+    return r;
+  }
+
+  /// \cond SKIP_IN_MANUAL
+  Solver_report solve_system(const internal::Spherical_system& s, internal::Positions& x)
+  {
+    typedef std::chrono::steady_clock Clock;
+    const auto start = Clock::now();
+    auto seconds = [&]() { return std::chrono::duration<double>(Clock::now() - start).count(); };
+    Solver_report r;
+    for(auto& p : x)
+    {
+      const double norm = p.norm();
+      if(!(norm > 0) || !std::isfinite(norm)) { r.status = ERROR_INVALID_PARAMETER; return r; }
+      p /= norm;
+    }
+    internal::Tangent_newton<Linear_solver> newton(m_linear_solver);
+    const double tol = m_options.tolerance;
+    double res = internal::residual(s, x);
+    double newton_threshold = 1e-2;
+    double window_start_residual = res;
+    std::size_t window_start = 0, stalled_windows = 0;
+    const std::size_t window = 10000, batch = 20;
+    double last_progress = 0;
+    while(true)
+    {
+      if(res <= newton_threshold || res <= tol)
+      {
+        // Newton until it reaches well below the tolerance or stops descending.
+        const bool keep_positive = internal::non_positive_faces(s, x) == 0;
+        while(r.newton_iterations < m_options.max_newton_iterations && res > 1e-2 * tol)
+        {
+          const auto outcome = newton.step(s, x, res, keep_positive);
+          if(outcome == internal::Tangent_newton<Linear_solver>::SOLVER_FAILED && res > tol)
+          {
+            r.status = ERROR_LINEAR_SOLVER;
+            break;
+          }
+          if(outcome != internal::Tangent_newton<Linear_solver>::STEP_TAKEN) break;
+          ++r.newton_iterations;
+        }
+        if(res <= tol || r.status == ERROR_LINEAR_SOLVER) break;
+        newton_threshold = 0.1 * res;
+      }
+      if(r.sweeps >= m_options.max_sweeps) break;
+      if(seconds() > m_options.max_seconds) { r.cancelled = true; break; }
+      if(m_options.progress && seconds() - last_progress >= m_options.progress_interval)
+      {
+        last_progress = seconds();
+        Solver_progress p{r.sweeps, r.newton_iterations, res, last_progress};
+        if(!m_options.progress(p)) { r.cancelled = true; break; }
+      }
+      for(std::size_t k = 0; k < batch; ++k)
+      {
+        internal::relaxation_sweep(s, x);
+        internal::mobius_center(s, x);
+      }
+      r.sweeps += batch;
+      res = internal::residual(s, x);
+      if(!std::isfinite(res)) break;
+      if(r.sweeps - window_start >= window)
+      {
+        // A window without a 10% gain: let Newton try from here, and give up after three.
+        if(res > 0.9 * window_start_residual)
+        {
+          newton_threshold = (std::max)(newton_threshold, res * 1.01);
+          if(++stalled_windows >= 3) break;
+        }
+        else
+          stalled_windows = 0;
+        window_start = r.sweeps;
+        window_start_residual = res;
+      }
+    }
+    r.residual = res;
+    r.min_alpha = std::numeric_limits<double>::infinity();
+    for(std::size_t i = 0; i < s.n; ++i) r.min_alpha = (std::min)(r.min_alpha, internal::alpha(s, x, i));
+    if(r.status != ERROR_LINEAR_SOLVER)
+      r.status = res <= tol ? OK : ERROR_NOT_CONVERGED;
+    return r;
+  }
+  /// \endcond
+
+private:
+  Solver_options m_options;
+  Linear_solver m_linear_solver;
+};
+
+} // namespace Surface_mesh_spherical_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_RELAXATION_NEWTON_SOLVER_H

@@ -1,0 +1,173 @@
+// Copyright (c) 2026 The Surface_mesh_spherical_parameterization authors.
+// This file is part of Surface_mesh_spherical_parameterization, a CGAL-style package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : Surface_mesh_spherical_parameterization developers
+
+#ifndef CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_INTERNAL_SPHERICAL_SYSTEM_H
+#define CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_INTERNAL_SPHERICAL_SYSTEM_H
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <Eigen/Core>
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_spherical_parameterization {
+namespace internal {
+
+// The weighted graph of a mesh in compressed rows, with weights scaled to mean 1 (scaling
+// does not change the solutions, and makes residuals comparable between weight types).
+struct Spherical_system
+{
+  std::size_t n = 0;
+  std::vector<std::size_t> offset;          // neighbours of i: [offset[i], offset[i+1])
+  std::vector<std::size_t> neighbor;
+  std::vector<double> weight;
+  std::vector<double> degree;               // d_i = sum_j w_ij
+  std::vector<std::array<std::size_t, 3>> faces;
+};
+
+typedef std::vector<Eigen::Vector3d> Positions;
+
+template <typename TriangleMesh, typename VertexIndexMap, typename EdgeWeightMap>
+Spherical_system make_spherical_system(const TriangleMesh& tm, VertexIndexMap vim, EdgeWeightMap wm)
+{
+  Spherical_system s;
+  s.n = num_vertices(tm);
+  s.offset.assign(s.n + 1, 0);
+  double sum = 0;
+  std::size_t ne = 0;
+  for(auto e : edges(tm))
+  {
+    ++s.offset[get(vim, source(e, tm)) + 1];
+    ++s.offset[get(vim, target(e, tm)) + 1];
+    sum += get(wm, e);
+    ++ne;
+  }
+  for(std::size_t i = 0; i < s.n; ++i) s.offset[i + 1] += s.offset[i];
+  s.neighbor.resize(2 * ne);
+  s.weight.resize(2 * ne);
+  s.degree.assign(s.n, 0.);
+  std::vector<std::size_t> fill(s.offset.begin(), s.offset.end() - 1);
+  const double scale = ne > 0 ? double(ne) / sum : 1.;
+  for(auto e : edges(tm))
+  {
+    const std::size_t a = get(vim, source(e, tm)), b = get(vim, target(e, tm));
+    const double w = scale * get(wm, e);
+    s.neighbor[fill[a]] = b; s.weight[fill[a]++] = w;
+    s.neighbor[fill[b]] = a; s.weight[fill[b]++] = w;
+    s.degree[a] += w;
+    s.degree[b] += w;
+  }
+  for(auto f : faces(tm))
+  {
+    auto h = halfedge(f, tm);
+    s.faces.push_back({get(vim, source(h, tm)), get(vim, target(h, tm)), get(vim, target(next(h, tm), tm))});
+  }
+  return s;
+}
+
+inline Eigen::Vector3d neighbor_sum(const Spherical_system& s, const Positions& x, std::size_t i)
+{
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for(std::size_t k = s.offset[i]; k < s.offset[i + 1]; ++k)
+    sum += s.weight[k] * x[s.neighbor[k]];
+  return sum;
+}
+
+// alpha_i = x_i . (L x)_i, the Lagrange multiplier of vertex i.
+inline double alpha(const Spherical_system& s, const Positions& x, std::size_t i)
+{
+  return s.degree[i] * x[i].squaredNorm() - x[i].dot(neighbor_sum(s, x, i));
+}
+
+// Max norm of the 4n equations |x_i|^2 = 1, alpha_i x_i = (L x)_i, alpha eliminated.
+inline double residual(const Spherical_system& s, const Positions& x)
+{
+  double r = 0;
+  for(std::size_t i = 0; i < s.n; ++i)
+  {
+    const Eigen::Vector3d lx = s.degree[i] * x[i] - neighbor_sum(s, x, i);
+    const double a = x[i].dot(lx) / x[i].squaredNorm();
+    r = (std::max)(r, (a * x[i] - lx).cwiseAbs().maxCoeff());
+    r = (std::max)(r, std::abs(x[i].squaredNorm() - 1.));
+  }
+  return r;
+}
+
+// One Gauss-Seidel sweep of the damped projected relaxation
+// x_i <- normalize(x_i / 2 + (sum_j w_ij x_j) / (2 d_i)).
+inline void relaxation_sweep(const Spherical_system& s, Positions& x)
+{
+  for(std::size_t i = 0; i < s.n; ++i)
+  {
+    const Eigen::Vector3d y = 0.5 * x[i] + (0.5 / s.degree[i]) * neighbor_sum(s, x, i);
+    const double norm = y.norm();
+    if(norm > 0) x[i] = y / norm;
+  }
+}
+
+// Moves the alpha-weighted centroid toward the origin by a Mobius transformation of the
+// sphere, phi_c(x) = (1-|c|^2)(x-c)/|x-c|^2 - c, with c from a Newton step at c = 0.
+// Every solution has a centred alpha-weighted centroid; centring blocks the collapse.
+inline void mobius_center(const Spherical_system& s, Positions& x, int steps = 1)
+{
+  for(int it = 0; it < steps; ++it)
+  {
+    Eigen::Vector3d m = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
+    double total = 0;
+    for(std::size_t i = 0; i < s.n; ++i)
+    {
+      const double a = (std::max)(alpha(s, x, i), 0.);
+      m += a * x[i];
+      J += a * (Eigen::Matrix3d::Identity() - x[i] * x[i].transpose());
+      total += a;
+    }
+    if(!(total > 0)) return;
+    Eigen::Vector3d c = 0.5 * J.ldlt().solve(m);
+    if(!c.allFinite()) return;
+    const double cn = c.norm();
+    if(cn < 1e-15) return;
+    if(cn > 0.5) c *= 0.5 / cn;
+    const double k = 1. - c.squaredNorm();
+    for(auto& p : x)
+    {
+      const Eigen::Vector3d d = p - c;
+      const Eigen::Vector3d q = (k / d.squaredNorm()) * d - c;
+      p = q / q.norm();
+    }
+  }
+}
+
+inline Exact_predicates_inexact_constructions_kernel::Point_3 to_point(const Eigen::Vector3d& p)
+{
+  return Exact_predicates_inexact_constructions_kernel::Point_3(p[0], p[1], p[2]);
+}
+
+// Exact number of faces that are not positively oriented around the origin.
+inline std::size_t non_positive_faces(const Spherical_system& s, const Positions& x)
+{
+  typedef Exact_predicates_inexact_constructions_kernel::Point_3 P;
+  const P o(CGAL::ORIGIN);
+  std::size_t bad = 0;
+  for(const auto& f : s.faces)
+    if(CGAL::orientation(o, to_point(x[f[0]]), to_point(x[f[1]]), to_point(x[f[2]])) != CGAL::POSITIVE)
+      ++bad;
+  return bad;
+}
+
+} // namespace internal
+} // namespace Surface_mesh_spherical_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_INTERNAL_SPHERICAL_SYSTEM_H

@@ -1,0 +1,124 @@
+// Copyright (c) 2026 The Surface_mesh_spherical_parameterization authors.
+// This file is part of Surface_mesh_spherical_parameterization, a CGAL-style package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : Surface_mesh_spherical_parameterization developers
+
+#ifndef CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_INTERNAL_TANGENT_NEWTON_H
+#define CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_INTERNAL_TANGENT_NEWTON_H
+
+#include <CGAL/Surface_mesh_spherical_parameterization/internal/Spherical_system.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_spherical_parameterization {
+namespace internal {
+
+// Riemannian Newton on the product of unit spheres for the 4n equations with alpha eliminated:
+// 2 tangent unknowns per vertex, Hessian blocks (d_i - alpha_i) I_2 on the diagonal and
+// -w_ij T_i^T T_j off it. Rotations are a 3-dimensional null space; the gauge fixes vertex a
+// and the component of vertex b along the rotation about x_a, and drops the matching three
+// equations, which the identity sum_i x_i x (L x)_i = 0 makes redundant.
+template <typename LinearSolverTraits>
+class Tangent_newton
+{
+public:
+  explicit Tangent_newton(const LinearSolverTraits& solver) : m_solver(solver) {}
+
+  enum Outcome { STEP_TAKEN, NO_DESCENT, SOLVER_FAILED };
+
+  // One Newton step with backtracking: accepted only if the residual decreases and, when
+  // `keep_positive`, no face becomes non-positive (exact test).
+  Outcome step(const Spherical_system& s, Positions& x, double& res, bool keep_positive)
+  {
+    typedef typename LinearSolverTraits::Matrix Matrix;
+    typedef typename LinearSolverTraits::Vector Vector;
+    const std::size_t n = s.n;
+    std::vector<Eigen::Vector3d> t1(n), t2(n);
+    const std::size_t a = 0;
+    std::size_t b = 1;
+    double best = -1;
+    for(std::size_t i = 1; i < n; ++i)
+    {
+      const double c = x[a].cross(x[i]).squaredNorm();
+      if(c > best) { best = c; b = i; }
+    }
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      Eigen::Vector3d axis = Eigen::Vector3d::Zero();
+      int k;
+      x[i].cwiseAbs().minCoeff(&k);
+      axis[k] = 1;
+      t1[i] = (i == b ? x[a].cross(x[i]) : x[i].cross(axis)).normalized();
+      t2[i] = x[i].cross(t1[i]).normalized();
+    }
+    // Unknown numbering: vertex a has none, vertex b only its t2 component.
+    std::vector<long> id1(n, -1), id2(n, -1);
+    long m = 0;
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      if(i == a) continue;
+      if(i != b) id1[i] = m++;
+      id2[i] = m++;
+    }
+    Matrix A(static_cast<std::size_t>(m), static_cast<std::size_t>(m));
+    Vector B(m), D(m);
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      if(i == a) continue;
+      const Eigen::Vector3d sum = neighbor_sum(s, x, i);
+      const double diag = s.degree[i] - (s.degree[i] - x[i].dot(sum));
+      const long r[2] = {id1[i], id2[i]};
+      const Eigen::Vector3d* ti[2] = {&t1[i], &t2[i]};
+      for(int p = 0; p < 2; ++p)
+      {
+        if(r[p] < 0) continue;
+        B[r[p]] = ti[p]->dot(sum);
+        A.set_coef(r[p], r[p], diag, true);
+        for(std::size_t k = s.offset[i]; k < s.offset[i + 1]; ++k)
+        {
+          const std::size_t j = s.neighbor[k];
+          const long c[2] = {id1[j], id2[j]};
+          const Eigen::Vector3d* tj[2] = {&t1[j], &t2[j]};
+          for(int q = 0; q < 2; ++q)
+            if(c[q] >= 0) A.set_coef(r[p], c[q], -s.weight[k] * ti[p]->dot(*tj[q]), true);
+        }
+      }
+    }
+    double det = 1;
+    if(!m_solver.linear_solver(A, B, D, det) || det != 1)
+      return SOLVER_FAILED;
+    for(long k = 0; k < m; ++k)
+      if(!std::isfinite(D[k])) return SOLVER_FAILED;
+    Positions trial(n);
+    for(double t = 1; t > 1e-4; t *= 0.5)
+    {
+      for(std::size_t i = 0; i < n; ++i)
+      {
+        Eigen::Vector3d y = x[i];
+        if(id1[i] >= 0) y += t * D[id1[i]] * t1[i];
+        if(id2[i] >= 0) y += t * D[id2[i]] * t2[i];
+        trial[i] = y.normalized();
+      }
+      const double r = residual(s, trial);
+      if(r < res && (!keep_positive || non_positive_faces(s, trial) == 0))
+      {
+        x.swap(trial);
+        res = r;
+        return STEP_TAKEN;
+      }
+    }
+    return NO_DESCENT;
+  }
+
+private:
+  LinearSolverTraits m_solver;
+};
+
+} // namespace internal
+} // namespace Surface_mesh_spherical_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_INTERNAL_TANGENT_NEWTON_H

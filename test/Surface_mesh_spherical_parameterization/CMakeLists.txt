@@ -1,0 +1,1 @@
+message(STATUS "tests: none yet")
