@@ -16,6 +16,7 @@
 #include <CGAL/Eigen_solver_traits.h>
 #include <Eigen/SparseLU>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -93,9 +94,7 @@ public:
   /// \cond SKIP_IN_MANUAL
   Solver_report solve_system(const internal::Spherical_system& s, internal::Positions& x)
   {
-    typedef std::chrono::steady_clock Clock;
-    const auto start = Clock::now();
-    auto seconds = [&]() { return std::chrono::duration<double>(Clock::now() - start).count(); };
+    m_start = Clock::now();
     Solver_report r;
     for(auto& p : x)
     {
@@ -103,32 +102,93 @@ public:
       if(!(norm > 0) || !std::isfinite(norm)) { r.status = ERROR_INVALID_PARAMETER; return r; }
       p /= norm;
     }
-    internal::Tangent_newton<Linear_solver> newton(m_linear_solver);
+    const internal::Positions start = x;
+    double res = relax_then_newton(s, x, r);
+    const bool uniform = std::all_of(s.weight.begin(), s.weight.end(),
+                                     [&](double w) { return w == s.weight.front(); });
+    if(!r.cancelled && r.status != ERROR_LINEAR_SOLVER && !uniform
+       && (res > m_options.tolerance || internal::non_positive_faces(s, x) > 0))
+    {
+      // Weight homotopy (Theorem 2 of the paper read both ways): solve with uniform weights,
+      // then follow the solution to the target weights by Newton steps that keep every face
+      // positive, shortening the weight step when Newton fails.
+      internal::Positions y = start;
+      const internal::Spherical_system u = internal::blend_weights(s, 0.);
+      if(relax_then_newton(u, y, r) <= m_options.tolerance && internal::non_positive_faces(u, y) == 0)
+      {
+        double t = 0, dt = 0.25;
+        while(t < 1 && dt > 1. / 4096 && !r.cancelled)
+        {
+          const double next_t = (std::min)(1., t + dt);
+          const internal::Spherical_system st = internal::blend_weights(s, next_t);
+          internal::Positions z = y;
+          double rz = internal::residual(st, z);
+          if(newton(st, z, rz, true, r) && rz <= m_options.tolerance)
+          {
+            y.swap(z);
+            t = next_t;
+            dt *= 2;
+          }
+          else
+            dt *= 0.5;
+        }
+        if(t == 1)
+        {
+          x.swap(y);
+          res = internal::residual(s, x);
+        }
+      }
+    }
+    r.residual = res;
+    r.min_alpha = std::numeric_limits<double>::infinity();
+    for(std::size_t i = 0; i < s.n; ++i) r.min_alpha = (std::min)(r.min_alpha, internal::alpha(s, x, i));
+    if(r.status != ERROR_LINEAR_SOLVER)
+      r.status = res <= m_options.tolerance ? OK : ERROR_NOT_CONVERGED;
+    return r;
+  }
+  /// \endcond
+
+private:
+  typedef std::chrono::steady_clock Clock;
+
+  double seconds() const { return std::chrono::duration<double>(Clock::now() - m_start).count(); }
+
+  // Newton steps until the residual is well below the tolerance or Newton stops descending;
+  // returns false if the linear solver failed.
+  bool newton(const internal::Spherical_system& s, internal::Positions& x, double& res, bool keep_positive,
+              Solver_report& r)
+  {
+    typedef internal::Tangent_newton<Linear_solver> Newton;
+    Newton step(m_linear_solver);
+    while(r.newton_iterations < m_options.max_newton_iterations && res > 1e-2 * m_options.tolerance)
+    {
+      const auto outcome = step.step(s, x, res, keep_positive);
+      if(outcome == Newton::SOLVER_FAILED) return res <= m_options.tolerance;
+      if(outcome != Newton::STEP_TAKEN) break;
+      ++r.newton_iterations;
+    }
+    return true;
+  }
+
+  // Centred relaxation, with Newton whenever the residual is small and no face is inverted
+  // (from tangled states Newton finds solutions with inverted faces) or relaxation stalled.
+  double relax_then_newton(const internal::Spherical_system& s, internal::Positions& x, Solver_report& r)
+  {
     const double tol = m_options.tolerance;
     double res = internal::residual(s, x);
     double newton_threshold = 1e-2;
     double window_start_residual = res;
-    std::size_t window_start = 0, stalled_windows = 0;
+    std::size_t window_start = r.sweeps, stalled_windows = 0;
     const std::size_t window = 10000, batch = 20;
-    double last_progress = 0;
+    double last_progress = seconds();
     while(true)
     {
-      if(res <= newton_threshold || res <= tol)
+      const bool near = res <= newton_threshold || res <= tol;
+      const bool keep_positive = near && internal::non_positive_faces(s, x) == 0;
+      if(keep_positive || (near && stalled_windows > 0))
       {
-        // Newton until it reaches well below the tolerance or stops descending.
-        const bool keep_positive = internal::non_positive_faces(s, x) == 0;
-        while(r.newton_iterations < m_options.max_newton_iterations && res > 1e-2 * tol)
-        {
-          const auto outcome = newton.step(s, x, res, keep_positive);
-          if(outcome == internal::Tangent_newton<Linear_solver>::SOLVER_FAILED && res > tol)
-          {
-            r.status = ERROR_LINEAR_SOLVER;
-            break;
-          }
-          if(outcome != internal::Tangent_newton<Linear_solver>::STEP_TAKEN) break;
-          ++r.newton_iterations;
-        }
-        if(res <= tol || r.status == ERROR_LINEAR_SOLVER) break;
+        if(!newton(s, x, res, keep_positive, r)) { r.status = ERROR_LINEAR_SOLVER; break; }
+        if(res <= tol) break;
         newton_threshold = 0.1 * res;
       }
       if(r.sweeps >= m_options.max_sweeps) break;
@@ -161,16 +221,10 @@ public:
         window_start_residual = res;
       }
     }
-    r.residual = res;
-    r.min_alpha = std::numeric_limits<double>::infinity();
-    for(std::size_t i = 0; i < s.n; ++i) r.min_alpha = (std::min)(r.min_alpha, internal::alpha(s, x, i));
-    if(r.status != ERROR_LINEAR_SOLVER)
-      r.status = res <= tol ? OK : ERROR_NOT_CONVERGED;
-    return r;
+    return res;
   }
-  /// \endcond
 
-private:
+  Clock::time_point m_start;
   Solver_options m_options;
   Linear_solver m_linear_solver;
 };

@@ -37,7 +37,7 @@ struct Solver_options
 {
   double tolerance = 1e-10;                 ///< success when the residual is at most this
   std::size_t max_sweeps = 500000;          ///< limit on relaxation sweeps
-  std::size_t max_newton_iterations = 200;  ///< limit on Newton steps
+  std::size_t max_newton_iterations = 2000;  ///< limit on Newton steps
   double max_seconds = std::numeric_limits<double>::infinity(); ///< time limit
   Progress_callback progress;               ///< called about every `progress_interval` seconds, if set
   double progress_interval = 1.0;           ///< seconds between two calls of `progress`

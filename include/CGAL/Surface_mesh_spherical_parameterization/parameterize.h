@@ -20,11 +20,21 @@
 #include <CGAL/Dynamic_property_map.h>
 
 #include <chrono>
+#include <cstdio>
 #include <string>
 #include <type_traits>
 
 namespace CGAL {
 namespace Surface_mesh_spherical_parameterization {
+
+namespace internal {
+inline std::string format_double(double x)
+{
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.3g", x);
+  return buffer;
+}
+} // namespace internal
 
 /// \ingroup PkgSphericalParameterizationMainFunction
 /// \brief wall-clock seconds spent in each stage of `parameterize()`.
@@ -193,7 +203,7 @@ Parameterization_result parameterize(TriangleMesh& tm, VertexSphereMap spm,
   r.certificate = certify_spherical_embedding(tm, spm);
   r.timings.certify = since(t);
 
-  const std::string state = "residual " + std::to_string(r.solver.residual) + ", certificate: " + r.certificate.verdict();
+  const std::string state = "residual " + internal::format_double(r.solver.residual) + ", certificate: " + r.certificate.verdict();
   if(r.solver.status != OK)
     return finish(r.solver.status, std::string(get_error_message(r.solver.status))
                                    + (r.solver.cancelled ? " (stopped by the time limit or the callback)" : "")

@@ -76,6 +76,20 @@ Spherical_system make_spherical_system(const TriangleMesh& tm, VertexIndexMap vi
   return s;
 }
 
+// The system with weights (1 - t) + t w_ij, between uniform (t = 0) and the given weights.
+inline Spherical_system blend_weights(const Spherical_system& s, double t)
+{
+  Spherical_system b = s;
+  std::fill(b.degree.begin(), b.degree.end(), 0.);
+  for(std::size_t i = 0; i < b.n; ++i)
+    for(std::size_t k = b.offset[i]; k < b.offset[i + 1]; ++k)
+    {
+      b.weight[k] = (1 - t) + t * s.weight[k];
+      b.degree[i] += b.weight[k];
+    }
+  return b;
+}
+
 inline Eigen::Vector3d neighbor_sum(const Spherical_system& s, const Positions& x, std::size_t i)
 {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
