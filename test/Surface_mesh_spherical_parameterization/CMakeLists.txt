@@ -1,1 +1,41 @@
-message(STATUS "tests: none yet")
+cmake_minimum_required(VERSION 3.12...3.25)
+project(Surface_mesh_spherical_parameterization_Tests)
+
+if(NOT TARGET Surface_mesh_spherical_parameterization)
+  message(FATAL_ERROR "Configure the tests from the top-level CMakeLists.txt of the package")
+endif()
+
+foreach(t test_validation test_weights test_certificate test_solver)
+  create_single_source_cgal_program("${t}.cpp")
+  target_link_libraries(${t} PRIVATE Surface_mesh_spherical_parameterization)
+  target_compile_definitions(${t} PRIVATE SMSP_SHARED_MESHES_DEFAULT="${SMSP_SHARED_MESHES}")
+  # Checks stay on in Release; the package's own code keeps its release settings.
+endforeach()
+
+# The command-line tool: exit code and one-line reason, on bundled inputs.
+set(tool $<TARGET_FILE:spherical_parameterize>)
+set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+function(tool_test name expect_exit regex args)
+  string(REPLACE ";" "|" args "${args}")
+  add_test(NAME tool_${name}
+           COMMAND ${CMAKE_COMMAND} -DTOOL=${tool} -DEXPECT_EXIT=${expect_exit} "-DREGEX=${regex}"
+                   "-DARGS=${args}" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_tool.cmake)
+endfunction()
+set(out ${CMAKE_CURRENT_BINARY_DIR})
+tool_test(help 0 "--weights" "--help")
+tool_test(dragknob_tutte 0 "certificate: bijective" "${data}/dragknob.off;${out}/dragknob_sphere.off;--report;${out}/dragknob.json")
+tool_test(verify_own_output 0 "certificate: bijective" "--verify;${data}/dragknob.off;${out}/dragknob_sphere.off")
+set_tests_properties(tool_verify_own_output PROPERTIES DEPENDS tool_dragknob_tutte)
+tool_test(verify_wrong_connectivity 1 "not the connectivity" "--verify;${data}/dragknob.off;${data}/spot.off")
+tool_test(verify_not_bijective 1 "not bijective: 582 negative faces" "--verify;${data}/spot.off;${data}/spot.off")
+tool_test(bad_weights 1 "unknown weights" "--weights;foo;${data}/dragknob.off;${out}/x.off")
+tool_test(missing_file 1 "cannot open the file" "${data}/does_not_exist.off;${out}/x.off")
+tool_test(empty_file 1 "the file is empty" "${data}/bad_empty.off;${out}/x.off")
+tool_test(header_only 1 "no vertices or no faces" "${data}/bad_header_only.off;${out}/x.off")
+tool_test(index_out_of_range 1 "vertex index that does not exist" "${data}/bad_index_out_of_range_tet.off;${out}/x.off")
+tool_test(boundary 1 "has a boundary" "${data}/bad_boundary_mushroom.off;${out}/x.off")
+tool_test(genus3 1 "genus 3" "${data}/bad_genus3_elephant.off;${out}/x.off")
+tool_test(nonmanifold_edge 1 "non-manifold edge" "${data}/bad_nonmanifold_edge_cubes.off;${out}/x.off")
+tool_test(nonmanifold_vertex 1 "non-manifold vertex" "${data}/bad_nonmanifold_vertex_two_tets.off;${out}/x.off")
+tool_test(inconsistent_orientation 1 "not consistently oriented" "${data}/bad_inconsistent_orientation_tet.off;${out}/x.off")
+tool_test(quads 1 "faces that are not triangles" "${data}/bad_quads_only_cube.off;${out}/x.off")

@@ -34,8 +34,14 @@ namespace Surface_mesh_spherical_parameterization {
 /// Riemannian Newton steps on the tangent planes (alpha eliminated, rotation gauge fixed)
 /// converge quadratically; a Newton step is accepted only if it lowers the residual and, when
 /// the current embedding has no inverted face, keeps every face positively oriented (exact test).
-/// If Newton stalls, relaxation resumes. Relaxation converges linearly and may stall or reach a
-/// degenerate solution on meshes with long protrusions: always certify the result.
+/// If Newton stalls, relaxation resumes.
+///
+/// For non-uniform weights, relaxation from the initial embedding can converge to a solution
+/// with inverted faces. The solver then solves with uniform weights and follows that solution
+/// to the target weights along w(t) = (1 - t) + t w (a weight homotopy, Newton steps that keep
+/// every face positive, step in t halved on failure), and relaxes with the target weights from
+/// the last point of the path it reached. Relaxation converges linearly and may stall or reach
+/// a degenerate solution on meshes with long protrusions: always certify the result.
 ///
 /// \tparam SparseLinearAlgebraTraits_d a model of `SparseLinearAlgebraWithFactorTraits_d` for
 ///         the symmetric indefinite Newton systems; `%Default` is
@@ -117,8 +123,9 @@ public:
       if(relax_then_newton(u, y, r) <= m_options.tolerance && internal::non_positive_faces(u, y) == 0)
       {
         double t = 0, dt = 0.25;
-        while(t < 1 && dt > 1. / 4096 && !r.cancelled)
+        while(t < 1 && dt > 1. / 4096)
         {
+          if(seconds() > m_options.max_seconds) { r.cancelled = true; break; }
           const double next_t = (std::min)(1., t + dt);
           const internal::Spherical_system st = internal::blend_weights(s, next_t);
           internal::Positions z = y;
@@ -132,10 +139,12 @@ public:
           else
             dt *= 0.5;
         }
-        if(t == 1)
+        // Where the path could not be followed to the end, relax from its last valid point.
+        const double ry = t == 1 || r.cancelled ? internal::residual(s, y) : relax_then_newton(s, y, r);
+        if(ry <= m_options.tolerance && internal::non_positive_faces(s, y) == 0)
         {
           x.swap(y);
-          res = internal::residual(s, x);
+          res = ry;
         }
       }
     }
