@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Installs what the package needs on Debian 12 (run as root): compiler, CMake, CGAL 5.5,
+# Eigen 3.4, Boost (headers + program_options), nlohmann-json, doxygen, ccache.
+set -euo pipefail
+packages="g++ make cmake ccache libcgal-dev libeigen3-dev libboost-dev libboost-program-options-dev
+          nlohmann-json3-dev doxygen"
+missing=""
+for p in $packages; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
+done
+if [ -n "$missing" ]; then
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends $missing
+fi
