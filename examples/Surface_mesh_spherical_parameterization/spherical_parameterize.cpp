@@ -191,7 +191,7 @@ int main(int argc, char** argv)
   const double write_seconds = seconds_since(w0);
 
   std::cout << files[0] << ": " << num_vertices(mesh) << " vertices, " << num_faces(mesh) << " faces, weights "
-            << weights_name << " (" << r.weights.replaced << " non-positive replaced)" << std::endl;
+            << weights_name << " (" << r.weights.replaced << " raised to the floor)" << std::endl;
   std::cout << "solver: " << r.solver.sweeps << " relaxation sweeps, " << r.solver.newton_iterations
             << " Newton steps, residual " << r.solver.residual << ", min alpha " << r.solver.min_alpha << std::endl;
   print_certificate(r.certificate);

@@ -39,3 +39,14 @@ tool_test(nonmanifold_edge 1 "non-manifold edge" "${data}/bad_nonmanifold_edge_c
 tool_test(nonmanifold_vertex 1 "non-manifold vertex" "${data}/bad_nonmanifold_vertex_two_tets.off;${out}/x.off")
 tool_test(inconsistent_orientation 1 "not consistently oriented" "${data}/bad_inconsistent_orientation_tet.off;${out}/x.off")
 tool_test(quads 1 "faces that are not triangles" "${data}/bad_quads_only_cube.off;${out}/x.off")
+
+# The manual builds with zero doxygen warnings.
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  add_test(NAME doc_zero_warnings
+           COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${DOXYGEN_EXECUTABLE}
+                   -DDOC_DIR=${CMAKE_CURRENT_SOURCE_DIR}/../../doc/Surface_mesh_spherical_parameterization
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/doc -P ${CMAKE_CURRENT_SOURCE_DIR}/check_doc.cmake)
+else()
+  message("NOTICE: doxygen not found; the documentation test is not registered.")
+endif()

@@ -22,7 +22,7 @@ counts the replacements in `Weights_report::replaced`.
 \cgalHasModel `CGAL::Surface_mesh_spherical_parameterization::Authalic_weights`
 
 \sa `compute_edge_weights()`
-\sa `Weight_type`
+\sa <code>#Weight_type</code>
 */
 class SphericalEdgeWeights
 {

@@ -39,7 +39,7 @@ enum initializer_t { initializer };
 
 #ifdef DOXYGEN_RUNNING
 /// \ingroup PkgSphericalParameterizationMainFunction
-/// \brief named parameter: a `Weight_type` (default `Weight_type::TUTTE`).
+/// \brief named parameter: a <code>#Weight_type</code> (default `Weight_type::TUTTE`).
 template <typename T, typename NP> unspecified_type weight_type(const T& value, const NP& base);
 /// \ingroup PkgSphericalParameterizationMainFunction
 /// \brief named parameter: an edge property map (key edge, value `double`) that receives the weights used.
@@ -52,7 +52,7 @@ template <typename T, typename NP> unspecified_type user_edge_weights(const T& v
 /// \brief named parameter: the residual (max norm of the 4n equations) to reach (default 1e-10).
 template <typename T, typename NP> unspecified_type tolerance(const T& value, const NP& base);
 /// \ingroup PkgSphericalParameterizationMainFunction
-/// \brief named parameter: a `Progress_callback`; returning `false` cancels the solve.
+/// \brief named parameter: a <code>#Progress_callback</code>; returning `false` cancels the solve.
 template <typename T, typename NP> unspecified_type progress_callback(const T& value, const NP& base);
 /// \ingroup PkgSphericalParameterizationMainFunction
 /// \brief named parameter: a model of `SphericalNonlinearSolver` (default `Relaxation_Newton_solver<>`).

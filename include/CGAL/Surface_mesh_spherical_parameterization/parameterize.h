@@ -94,7 +94,7 @@ struct Parameterization_result
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{weight_type}
 ///     \cgalParamDescription{the edge weights, see `compute_edge_weights()` for the policy on non-positive ones}
-///     \cgalParamType{`Weight_type`}
+///     \cgalParamType{<code>#Weight_type</code>}
 ///     \cgalParamDefault{`Weight_type::TUTTE`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{user_edge_weights}
@@ -133,7 +133,7 @@ struct Parameterization_result
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{progress_callback}
 ///     \cgalParamDescription{called about once a second during the solve; returning `false` cancels}
-///     \cgalParamType{`Progress_callback`}
+///     \cgalParamType{<code>#Progress_callback</code>}
 ///     \cgalParamDefault{none}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd

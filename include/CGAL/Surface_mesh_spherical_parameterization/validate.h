@@ -92,7 +92,7 @@ inline std::string genus_detail(long chi)
 ///
 /// This is the check to run on data read from a file, because a halfedge data structure
 /// cannot represent most defects (non-manifold edges, inconsistent orientation).
-/// Checks run in the order of the enumerators of `Error_code`; the first that fails is reported.
+/// Checks run in the order of the enumerators of <code>#Error_code</code>; the first that fails is reported.
 ///
 /// \tparam PointRange a random access range of points with `x()`, `y()`, `z()`
 /// \tparam PolygonRange a random access range of ranges of vertex indices

@@ -144,7 +144,7 @@ struct Weights_report
   Error_code status = OK;            ///< `OK`, or `ERROR_INVALID_WEIGHTS`
   std::string message;               ///< explanation when the status is not `OK`
   std::size_t edges = 0;             ///< number of edges
-  std::size_t replaced = 0;          ///< non-positive weights replaced by the floor
+  std::size_t replaced = 0;          ///< weights below the floor (all non-positive ones among them) raised to it
   double floor = 0;                  ///< the floor used for replaced weights (0 if none)
   double min_weight = 0;             ///< smallest weight written
   double max_weight = 0;             ///< largest weight written

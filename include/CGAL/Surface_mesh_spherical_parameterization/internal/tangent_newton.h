@@ -88,7 +88,7 @@ public:
       }
     }
     double det = 1;
-    if(!m_solver.linear_solver(A, B, D, det) || det != 1)
+    if(!m_solver.factor(A, det) || !m_solver.linear_solver(B, D) || det != 1)
       return SOLVER_FAILED;
     for(long k = 0; k < m; ++k)
       if(!std::isfinite(D[k])) return SOLVER_FAILED;
