@@ -11,6 +11,13 @@ if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 
+option(SMSP_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SMSP_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+if(SMSP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 include(CTest)
 find_package(CGAL REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -30,7 +37,7 @@ set(SMSP_SHARED_MESHES "${CMAKE_CURRENT_SOURCE_DIR}/../shared/meshes" CACHE PATH
     "Folder of the development meshes (optional)")
 
 add_subdirectory(examples/Surface_mesh_spherical_parameterization)
-if(BUILD_TESTING)
+if(BUILD_TESTING OR SMSP_BUILD_FUZZERS)
   add_subdirectory(test/Surface_mesh_spherical_parameterization)
 endif()
 

@@ -102,7 +102,25 @@ int verify(const std::string& mesh_file, const std::string& sphere_file, const s
 
 } // namespace
 
+int run(int argc, char** argv);
+
 int main(int argc, char** argv)
+{
+  try
+  {
+    return run(argc, argv);
+  }
+  catch(const std::bad_alloc&)
+  {
+    return fail("out of memory: the mesh is too large for the memory available");
+  }
+  catch(const std::exception& e)
+  {
+    return fail(std::string("internal error: ") + e.what());
+  }
+}
+
+int run(int argc, char** argv)
 {
   std::string weights_name = "tutte", report_file;
   std::vector<std::string> files;
@@ -120,6 +138,7 @@ int main(int argc, char** argv)
     ("report,r", po::value<std::string>(&report_file), "write a JSON report: status, timings, iterations, "
      "residual, certificate, distortion")
     ("verify", po::bool_switch(&verify_mode), "certify SPHERE as an embedding of MESH (made by any program)")
+    ("triangulate", "split polygonal faces into triangles instead of rejecting them")
     ("max-seconds", po::value<double>(), "time limit for the solver")
     ("quiet,q", "no progress output");
   po::options_description hidden;
@@ -148,7 +167,7 @@ int main(int argc, char** argv)
 
   const auto start = std::chrono::steady_clock::now();
   Mesh mesh;
-  const SMSP::Validation_report v = SMSP::IO::read_triangle_mesh(files[0], mesh);
+  const SMSP::Validation_report v = SMSP::IO::read_triangle_mesh(files[0], mesh, vm.count("triangulate") > 0);
   const double read_seconds = seconds_since(start);
   json report = {{"input", files[0]}, {"output", files[1]}, {"weights", weights_name}};
   if(!v.is_valid())

@@ -13,6 +13,9 @@
 
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/boost/graph/helpers.h>
 
 #include <fstream>
@@ -35,9 +38,12 @@ namespace IO {
 ///
 /// \param filename the file to read
 /// \param tm the output mesh, cleared first; left empty on failure
+/// \param triangulate if `true`, polygonal faces that form a closed oriented manifold are split
+///        into triangles (`CGAL::Polygon_mesh_processing::triangulate_faces()`) before validation;
+///        if `false` they are reported as `ERROR_NOT_TRIANGLE_MESH`
 /// \return the validation report; `tm` holds the mesh only if its status is `OK`
 template <typename TriangleMesh>
-Validation_report read_triangle_mesh(const std::string& filename, TriangleMesh& tm)
+Validation_report read_triangle_mesh(const std::string& filename, TriangleMesh& tm, bool triangulate = false)
 {
   typedef typename boost::property_traits<
     typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type Point;
@@ -54,6 +60,25 @@ Validation_report read_triangle_mesh(const std::string& filename, TriangleMesh& 
   if(!CGAL::IO::read_polygon_soup(filename, points, polygons, CGAL::parameters::verbose(false)))
     return internal::diagnose_unreadable_file(filename);
   Validation_report r = validate_polygon_soup(points, polygons);
+  if(triangulate && r.status == ERROR_NOT_TRIANGLE_MESH)
+  {
+    namespace PMP = CGAL::Polygon_mesh_processing;
+    if(!PMP::is_polygon_soup_a_polygon_mesh(polygons))
+      return internal::fail(r, ERROR_NOT_TRIANGLE_MESH, "the polygons cannot be triangulated: they do not "
+                                                        "form a manifold, consistently oriented mesh");
+    PMP::polygon_soup_to_polygon_mesh(points, polygons, tm);
+    PMP::triangulate_faces(tm);
+    // Validate the triangles as a soup, in the file's vertex order.
+    auto vim = CGAL::get_initialized_vertex_index_map(tm);
+    polygons.clear();
+    for(auto f : faces(tm))
+    {
+      polygons.emplace_back();
+      for(auto v : vertices_around_face(halfedge(f, tm), tm)) polygons.back().push_back(get(vim, v));
+    }
+    clear(tm);
+    r = validate_polygon_soup(points, polygons);
+  }
   if(r.is_valid())
     CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, tm);
   return r;

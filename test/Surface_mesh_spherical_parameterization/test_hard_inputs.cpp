@@ -1,0 +1,119 @@
+// Hard but valid inputs get a certified embedding; limits stop the solver with a defined result.
+#include "test_support.h"
+
+#include <CGAL/surface_mesh_spherical_parameterization.h>
+#include <CGAL/boost/graph/generators.h>
+
+#include <cmath>
+
+namespace SMSP = CGAL::Surface_mesh_spherical_parameterization;
+typedef Mesh::Vertex_index V;
+
+static SMSP::Parameterization_result certify(Mesh& m, const std::string& what,
+                                             SMSP::Weight_type w = SMSP::Weight_type::TUTTE)
+{
+  auto spm = m.add_property_map<V, Point_3>("v:smsp_sphere").first;
+  const SMSP::Parameterization_result r = SMSP::parameterize(m, spm, SMSP::weight_type(w));
+  std::cout << what << " (" << SMSP::weight_type_name(w) << "): " << r.message << std::endl;
+  SMSP_CHECK(r.is_valid() && r.certificate.is_bijective, what << " certified");
+  return r;
+}
+
+static Mesh transformed(const Mesh& in, double scale, double shift)
+{
+  Mesh m = in;
+  for(V v : vertices(m))
+  {
+    const Point_3 p = m.point(v);
+    m.point(v) = Point_3(scale * p.x() + shift, scale * p.y() + shift, scale * p.z() + shift);
+  }
+  return m;
+}
+
+int main()
+{
+  // The smallest input.
+  Mesh tet;
+  CGAL::make_tetrahedron(Point_3(0, 0, 0), Point_3(1, 0, 0), Point_3(0, 1, 0), Point_3(0, 0, 1), tet);
+  for(SMSP::Weight_type w : {SMSP::Weight_type::TUTTE, SMSP::Weight_type::COTANGENT, SMSP::Weight_type::INVERSE_LENGTH,
+                             SMSP::Weight_type::AUTHALIC})
+  {
+    Mesh t = tet;
+    certify(t, "tetrahedron", w);
+  }
+
+  // Vertices of valence 1200: a double cone over a 1200-gon.
+  {
+    Mesh cone;
+    std::vector<V> ring;
+    const int k = 1200;
+    for(int j = 0; j < k; ++j)
+    {
+      const double a = 2 * 3.14159265358979323846 * j / k;
+      ring.push_back(cone.add_vertex(Point_3(std::cos(a), std::sin(a), 0)));
+    }
+    const V n = cone.add_vertex(Point_3(0, 0, 1)), s = cone.add_vertex(Point_3(0, 0, -1));
+    for(int j = 0; j < k; ++j)
+    {
+      cone.add_face(n, ring[j], ring[(j + 1) % k]);
+      cone.add_face(s, ring[(j + 1) % k], ring[j]);
+    }
+    certify(cone, "double cone, valence 1200");
+  }
+
+  Mesh knob;
+  SMSP_CHECK(SMSP::IO::read_triangle_mesh("data/dragknob.off", knob).is_valid(), "read dragknob");
+  for(SMSP::Weight_type w : {SMSP::Weight_type::TUTTE, SMSP::Weight_type::INVERSE_LENGTH})
+  {
+    Mesh tiny = transformed(knob, 1e-30, 0), huge = transformed(knob, 1e30, 0), far = transformed(knob, 1, 1e8);
+    certify(tiny, "dragknob scaled by 1e-30", w);
+    certify(huge, "dragknob scaled by 1e+30", w);
+    certify(far, "dragknob translated by 1e8", w);
+  }
+
+  // Two distinct vertices at one position (not in a common face): valid input.
+  {
+    Mesh dup = knob;
+    const V a(0);
+    V far_vertex(0);
+    double best = -1;
+    for(V v : vertices(dup))
+    {
+      const double d = CGAL::squared_distance(dup.point(v), dup.point(a));
+      if(d > best) { best = d; far_vertex = v; }
+    }
+    dup.point(a) = dup.point(far_vertex);
+    SMSP_CHECK(SMSP::validate_triangle_mesh(dup).is_valid(), "duplicate positions are valid input");
+    certify(dup, "dragknob with two vertices at one position");
+  }
+
+  // Polygonal input triangulated on request.
+  {
+    Mesh cube;
+    SMSP_CHECK(SMSP::IO::read_triangle_mesh("data/bad_quads_only_cube.off", cube).status == SMSP::ERROR_NOT_TRIANGLE_MESH,
+               "quads refused by default");
+    const SMSP::Validation_report r = SMSP::IO::read_triangle_mesh("data/bad_quads_only_cube.off", cube, true);
+    SMSP_CHECK(r.is_valid() && num_faces(cube) == 12 && num_vertices(cube) == 8, "quads triangulated: " << r.message);
+    certify(cube, "triangulated cube");
+    Mesh cubes;
+    SMSP_CHECK(SMSP::IO::read_triangle_mesh("data/bad_nonmanifold_edge_cubes.off", cubes, true).status
+                 == SMSP::ERROR_NON_MANIFOLD_EDGE, "triangulation keeps other errors");
+  }
+
+  // An iteration limit stops the solver: not converged, the last iterate in the map, certified or not.
+  {
+    Mesh m;
+    SMSP::IO::read_triangle_mesh("data/fandisk.off", m);
+    auto spm = m.add_property_map<V, Point_3>("v:smsp_sphere").first;
+    const SMSP::Parameterization_result r = SMSP::parameterize(m, spm, CGAL::parameters::number_of_iterations(20));
+    SMSP_CHECK(r.status == SMSP::ERROR_NOT_CONVERGED && r.solver.sweeps <= 40, "iteration limit: " << r.message);
+    SMSP_CHECK(r.certificate.faces == num_faces(m), "a certificate of the last iterate");
+    bool unit = true;
+    for(V v : vertices(m))
+      unit = unit && std::abs(std::sqrt(CGAL::squared_distance(spm[v], Point_3(0, 0, 0))) - 1) < 1e-12;
+    SMSP_CHECK(unit, "the last iterate is on the unit sphere");
+    const SMSP::Parameterization_result t = SMSP::parameterize(m, spm, CGAL::parameters::maximum_running_time(1e-3));
+    SMSP_CHECK(t.status == SMSP::ERROR_NOT_CONVERGED && t.solver.cancelled, "time limit: " << t.message);
+  }
+  return smsp_finish();
+}
