@@ -31,10 +31,11 @@ namespace Surface_mesh_spherical_parameterization {
 /// x_i <- normalize(x_i/2 + sum_j w_ij x_j / (2 d_i)), each sweep followed by a Mobius
 /// transformation that moves the alpha-weighted centroid back to the origin (which every
 /// solution satisfies; without it the relaxation collapses). When the residual is small,
-/// Riemannian Newton steps on the tangent planes (alpha eliminated, rotation gauge fixed)
-/// converge quadratically; a Newton step is accepted only if it lowers the residual and, when
-/// the current embedding has no inverted face, keeps every face positively oriented (exact test).
-/// If Newton stalls, relaxation resumes.
+/// Riemannian Newton steps on the tangent planes (alpha eliminated, rotation gauge fixed) are
+/// tried whenever the embedding has no inverted face; a step is accepted only if it lowers the
+/// residual and keeps every face positively oriented (exact test), so Newton never leaves the
+/// set of valid embeddings. If Newton stalls, relaxation resumes, and Newton is tried again
+/// when relaxation has reduced the residual tenfold.
 ///
 /// For non-uniform weights, relaxation from the initial embedding can converge to a solution
 /// with inverted faces. The solver then solves with uniform weights and follows that solution
@@ -179,27 +180,37 @@ private:
     return true;
   }
 
-  // Centred relaxation, with Newton whenever the residual is small and no face is inverted
-  // (from tangled states Newton finds solutions with inverted faces) or relaxation stalled.
+  // Centred relaxation, with Newton from every untangled state (from tangled states Newton
+  // finds solutions with inverted faces; from untangled ones its steps keep every face
+  // positive), and from any state once relaxation has stalled.
   double relax_then_newton(const internal::Spherical_system& s, internal::Positions& x, Solver_report& r)
   {
     const double tol = m_options.tolerance;
     double res = internal::residual(s, x);
-    double newton_threshold = 1e-2;
+    // Newton is tried first from any untangled state; after a failed try, again only once
+    // relaxation has gained a factor of 10.
+    double newton_threshold = std::numeric_limits<double>::infinity();
     double window_start_residual = res;
     std::size_t window_start = r.sweeps, stalled_windows = 0;
     const std::size_t window = 10000, batch = 20;
     double last_progress = seconds();
+    // While `guard` holds, a relaxation batch that tangles an untangled embedding is undone
+    // and Newton continues instead; the guard is dropped when Newton cannot go on either.
+    bool guard = true, reverted = false;
+    internal::Positions before;
     while(true)
     {
-      const bool near = res <= newton_threshold || res <= tol;
-      const bool keep_positive = near && internal::non_positive_faces(s, x) == 0;
-      if(keep_positive || (near && stalled_windows > 0))
+      const bool positive = internal::non_positive_faces(s, x) == 0;
+      const bool near = res <= newton_threshold || res <= tol || reverted;
+      if((near && positive) || (near && stalled_windows > 0))
       {
-        if(!newton(s, x, res, keep_positive, r)) { r.status = ERROR_LINEAR_SOLVER; break; }
+        const double res_before = res;
+        if(!newton(s, x, res, positive, r)) { r.status = ERROR_LINEAR_SOLVER; break; }
         if(res <= tol) break;
+        if(reverted && res >= res_before) guard = false;
         newton_threshold = 0.1 * res;
       }
+      reverted = false;
       if(r.sweeps >= m_options.max_sweeps) break;
       if(seconds() > m_options.max_seconds) { r.cancelled = true; break; }
       if(m_options.progress && seconds() - last_progress >= m_options.progress_interval)
@@ -208,12 +219,18 @@ private:
         Solver_progress p{r.sweeps, r.newton_iterations, res, last_progress};
         if(!m_options.progress(p)) { r.cancelled = true; break; }
       }
+      if(guard && positive) before = x;
       for(std::size_t k = 0; k < batch; ++k)
       {
         internal::relaxation_sweep(s, x);
         internal::mobius_center(s, x);
       }
       r.sweeps += batch;
+      if(guard && positive && internal::non_positive_faces(s, x) > 0)
+      {
+        x.swap(before);
+        reverted = true;
+      }
       res = internal::residual(s, x);
       if(!std::isfinite(res)) break;
       if(r.sweeps - window_start >= window)

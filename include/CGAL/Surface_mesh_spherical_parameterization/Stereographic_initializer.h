@@ -29,7 +29,8 @@ namespace Surface_mesh_spherical_parameterization {
 /// The cut face is the face of largest area; its corners are fixed on an equilateral triangle
 /// and every other vertex is the weighted average of its neighbours (one sparse solve with two
 /// right-hand sides; positive weights give a planar embedding without fold-over by Floater's
-/// theorem). The plane is scaled so that the median vertex lands on the equator, then lifted;
+/// theorem). The plane is scaled so that the median interior vertex lands on the equator (and
+/// the cut face at least at latitude 37 degrees north), then lifted;
 /// if the lift inverts the faces, it is reflected so that faces are positively oriented.
 ///
 /// \tparam SparseLinearAlgebraTraits_d a model of `SparseLinearAlgebraWithFactorTraits_d` for a
@@ -126,11 +127,18 @@ public:
         if(unknown[i] >= 0) uv[i] = Eigen::Vector2d(xu[unknown[i]], xv[unknown[i]]) / d;
     }
 
-    std::vector<double> radius(s.n);
-    for(std::size_t i = 0; i < s.n; ++i) radius[i] = uv[i].norm();
-    std::nth_element(radius.begin(), radius.begin() + s.n / 2, radius.end());
-    const double median = radius[s.n / 2];
-    const double scale = median > 0 ? 1. / median : 1.;
+    // Scale so that the median interior vertex lands on the equator, and the cut face (on the
+    // unit circle) strictly in the northern hemisphere.
+    std::vector<double> radius;
+    for(std::size_t i = 0; i < s.n; ++i)
+      if(unknown[i] >= 0) radius.push_back(uv[i].norm());
+    double scale = 2;
+    if(!radius.empty())
+    {
+      std::nth_element(radius.begin(), radius.begin() + radius.size() / 2, radius.end());
+      const double median = radius[radius.size() / 2];
+      if(median > 1e-9) scale = (std::max)(scale, 1. / median);  // a centre vertex has radius ~1e-16
+    }
     internal::Positions x(s.n);
     for(std::size_t i = 0; i < s.n; ++i)
     {

@@ -18,6 +18,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -104,19 +105,24 @@ inline double alpha(const Spherical_system& s, const Positions& x, std::size_t i
   return s.degree[i] * x[i].squaredNorm() - x[i].dot(neighbor_sum(s, x, i));
 }
 
-// Max norm of the 4n equations |x_i|^2 = 1, alpha_i x_i = (L x)_i, alpha eliminated.
-inline double residual(const Spherical_system& s, const Positions& x)
+// Max norm (the reported residual) and sum of squares (the smoother merit of line searches)
+// of the 4n equations |x_i|^2 = 1, alpha_i x_i = (L x)_i, alpha eliminated.
+inline std::pair<double, double> residual_norms(const Spherical_system& s, const Positions& x)
 {
-  double r = 0;
+  double max = 0, squares = 0;
   for(std::size_t i = 0; i < s.n; ++i)
   {
     const Eigen::Vector3d lx = s.degree[i] * x[i] - neighbor_sum(s, x, i);
     const double a = x[i].dot(lx) / x[i].squaredNorm();
-    r = (std::max)(r, (a * x[i] - lx).cwiseAbs().maxCoeff());
-    r = (std::max)(r, std::abs(x[i].squaredNorm() - 1.));
+    const Eigen::Vector3d e = a * x[i] - lx;
+    const double sphere = x[i].squaredNorm() - 1.;
+    max = (std::max)(max, (std::max)(e.cwiseAbs().maxCoeff(), std::abs(sphere)));
+    squares += e.squaredNorm() + sphere * sphere;
   }
-  return r;
+  return std::make_pair(max, squares);
 }
+
+inline double residual(const Spherical_system& s, const Positions& x) { return residual_norms(s, x).first; }
 
 // One Gauss-Seidel sweep of the damped projected relaxation
 // x_i <- normalize(x_i / 2 + (sum_j w_ij x_j) / (2 d_i)).

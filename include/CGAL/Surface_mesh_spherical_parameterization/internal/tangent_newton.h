@@ -29,12 +29,11 @@ public:
 
   enum Outcome { STEP_TAKEN, NO_DESCENT, SOLVER_FAILED };
 
-  // One Newton step with backtracking: accepted only if the residual decreases and, when
+  // One Newton step with backtracking: accepted only if the sum of squared residuals decreases
+  // and, when
   // `keep_positive`, no face becomes non-positive (exact test).
   Outcome step(const Spherical_system& s, Positions& x, double& res, bool keep_positive)
   {
-    typedef typename LinearSolverTraits::Matrix Matrix;
-    typedef typename LinearSolverTraits::Vector Vector;
     const std::size_t n = s.n;
     std::vector<Eigen::Vector3d> t1(n), t2(n);
     const std::size_t a = 0;
@@ -63,20 +62,65 @@ public:
       if(i != b) id1[i] = m++;
       id2[i] = m++;
     }
-    Matrix A(static_cast<std::size_t>(m), static_cast<std::size_t>(m));
+    // Levenberg-Marquardt: if the plain Newton step (shift 0) fails to factor or to descend
+    // within a few halvings, the same system is solved again with a growing shift * d_i I_2
+    // on the diagonal, which shortens the step and turns it toward the gradient.
     Vector B(m), D(m);
-    for(std::size_t i = 0; i < n; ++i)
+    Positions trial(n);
+    const double merit = residual_norms(s, x).second;
+    bool factored = false;
+    for(double shift : {0., 1e-6, 1e-3, 1e-1, 1., 10.})
     {
-      if(i == a) continue;
+      Matrix A(static_cast<std::size_t>(m), static_cast<std::size_t>(m));
+      assemble(s, x, t1, t2, id1, id2, shift, A, B);
+      double det = 1;
+      bool solved = m_solver.factor(A, det) && m_solver.linear_solver(B, D) && det == 1;
+      for(long k = 0; solved && k < m; ++k)
+        solved = std::isfinite(D[k]);
+      if(!solved) continue;
+      factored = true;
+      for(double t = 1; t > (shift == 0 ? 1e-4 : 0.1); t *= 0.5)
+      {
+        for(std::size_t i = 0; i < n; ++i)
+        {
+          Eigen::Vector3d y = x[i];
+          if(id1[i] >= 0) y += t * D[id1[i]] * t1[i];
+          if(id2[i] >= 0) y += t * D[id2[i]] * t2[i];
+          trial[i] = y.normalized();
+        }
+        const std::pair<double, double> r = residual_norms(s, trial);
+        if(r.second < merit && (!keep_positive || non_positive_faces(s, trial) == 0))
+        {
+          x.swap(trial);
+          res = r.first;
+          return STEP_TAKEN;
+        }
+      }
+    }
+    if(!factored) return SOLVER_FAILED;
+    return NO_DESCENT;
+  }
+
+private:
+  typedef typename LinearSolverTraits::Matrix Matrix;
+  typedef typename LinearSolverTraits::Vector Vector;
+
+  // Hessian blocks and right-hand side -g in the tangent bases; `shift` scales a d_i I_2 term.
+  static void assemble(const Spherical_system& s, const Positions& x, const std::vector<Eigen::Vector3d>& t1,
+                       const std::vector<Eigen::Vector3d>& t2, const std::vector<long>& id1,
+                       const std::vector<long>& id2, double shift, Matrix& A, Vector& B)
+  {
+    for(std::size_t i = 0; i < s.n; ++i)
+    {
       const Eigen::Vector3d sum = neighbor_sum(s, x, i);
-      const double diag = s.degree[i] - (s.degree[i] - x[i].dot(sum));
+      const double diag = x[i].dot(sum);  // d_i - alpha_i
       const long r[2] = {id1[i], id2[i]};
       const Eigen::Vector3d* ti[2] = {&t1[i], &t2[i]};
       for(int p = 0; p < 2; ++p)
       {
         if(r[p] < 0) continue;
         B[r[p]] = ti[p]->dot(sum);
-        A.set_coef(r[p], r[p], diag, true);
+        A.set_coef(r[p], r[p], diag + shift * s.degree[i], true);
         for(std::size_t k = s.offset[i]; k < s.offset[i + 1]; ++k)
         {
           const std::size_t j = s.neighbor[k];
@@ -87,33 +131,8 @@ public:
         }
       }
     }
-    double det = 1;
-    if(!m_solver.factor(A, det) || !m_solver.linear_solver(B, D) || det != 1)
-      return SOLVER_FAILED;
-    for(long k = 0; k < m; ++k)
-      if(!std::isfinite(D[k])) return SOLVER_FAILED;
-    Positions trial(n);
-    for(double t = 1; t > 1e-4; t *= 0.5)
-    {
-      for(std::size_t i = 0; i < n; ++i)
-      {
-        Eigen::Vector3d y = x[i];
-        if(id1[i] >= 0) y += t * D[id1[i]] * t1[i];
-        if(id2[i] >= 0) y += t * D[id2[i]] * t2[i];
-        trial[i] = y.normalized();
-      }
-      const double r = residual(s, trial);
-      if(r < res && (!keep_positive || non_positive_faces(s, trial) == 0))
-      {
-        x.swap(trial);
-        res = r;
-        return STEP_TAKEN;
-      }
-    }
-    return NO_DESCENT;
   }
 
-private:
   LinearSolverTraits m_solver;
 };
 
