@@ -14,7 +14,8 @@ endif()
 option(SMSP_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SMSP_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 if(SMSP_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  # -O1 without -g: CGAL translation units compile several times faster than at -O2 -g.
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -37,6 +38,7 @@ set(SMSP_SHARED_MESHES "${CMAKE_CURRENT_SOURCE_DIR}/../shared/meshes" CACHE PATH
     "Folder of the development meshes (optional)")
 
 add_subdirectory(examples/Surface_mesh_spherical_parameterization)
+add_subdirectory(benchmark/Surface_mesh_spherical_parameterization)
 if(BUILD_TESTING OR SMSP_BUILD_FUZZERS)
   add_subdirectory(test/Surface_mesh_spherical_parameterization)
 endif()

@@ -34,7 +34,8 @@ function(tool_test name expect_exit regex args)
   string(REPLACE ";" "|" args "${args}")
   add_test(NAME tool_${name}
            COMMAND ${CMAKE_COMMAND} -DTOOL=${tool} -DEXPECT_EXIT=${expect_exit} "-DREGEX=${regex}"
-                   "-DARGS=${args}" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_tool.cmake)
+                   "-DARGS=-q|${args}" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_tool.cmake)
+  set_tests_properties(tool_${name} PROPERTIES LABELS Surface_mesh_spherical_parameterization_Tests)
 endfunction()
 set(out ${CMAKE_CURRENT_BINARY_DIR})
 tool_test(help 0 "--weights" "--help")
@@ -54,6 +55,18 @@ tool_test(nonmanifold_edge 1 "non-manifold edge" "${data}/bad_nonmanifold_edge_c
 tool_test(nonmanifold_vertex 1 "non-manifold vertex" "${data}/bad_nonmanifold_vertex_two_tets.off;${out}/x.off")
 tool_test(inconsistent_orientation 1 "not consistently oriented" "${data}/bad_inconsistent_orientation_tet.off;${out}/x.off")
 tool_test(quads 1 "faces that are not triangles" "${data}/bad_quads_only_cube.off;${out}/x.off")
+
+# Too little memory: a clear message and exit code 1, not a crash (ASan reserves too much
+# address space for an address-space limit).
+if(NOT SMSP_SANITIZE)
+  add_test(NAME tool_out_of_memory
+           COMMAND sh -c "ulimit -v 60000; exec \"$0\" -q \"$1\" \"$2\"; " ${tool} ${data}/fandisk.off ${out}/x.off)
+  set_tests_properties(tool_out_of_memory PROPERTIES PASS_REGULAR_EXPRESSION "out of memory: the mesh is too large")
+endif()
+
+# The benchmark runs (its tables are produced by hand, in Release, outside ctest).
+add_test(NAME benchmark_smoke COMMAND benchmark_sphere --weights tutte,authalic ${data}/dragknob.off)
+set_tests_properties(benchmark_smoke PROPERTIES PASS_REGULAR_EXPRESSION "dragknob.off \\| 161 \\| authalic .*certified")
 
 # The manual builds with zero doxygen warnings.
 find_package(Doxygen QUIET)

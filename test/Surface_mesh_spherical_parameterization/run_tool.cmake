@@ -1,6 +1,6 @@
 # Runs the tool with ARGS; passes if its exit code is EXPECT_EXIT and its output matches REGEX.
 string(REPLACE "|" ";" ARGS "${ARGS}")
-execute_process(COMMAND ${TOOL} -q ${ARGS} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+execute_process(COMMAND ${TOOL} ${ARGS} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}${err}")
 if(NOT code EQUAL EXPECT_EXIT)
   message(FATAL_ERROR "exit code ${code}, expected ${EXPECT_EXIT}")

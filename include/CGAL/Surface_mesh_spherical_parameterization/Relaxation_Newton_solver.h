@@ -102,6 +102,7 @@ public:
   Solver_report solve_system(const internal::Spherical_system& s, internal::Positions& x)
   {
     m_start = Clock::now();
+    m_last_progress = 0;
     Solver_report r;
     for(auto& p : x)
     {
@@ -124,9 +125,8 @@ public:
       if(relax_then_newton(u, y, r) <= m_options.tolerance && internal::non_positive_faces(u, y) == 0)
       {
         double t = 0, dt = 0.25;
-        while(t < 1 && dt > 1. / 4096)
+        while(t < 1 && dt > 1. / 4096 && !must_stop(r, res))
         {
-          if(seconds() > m_options.max_seconds) { r.cancelled = true; break; }
           const double next_t = (std::min)(1., t + dt);
           const internal::Spherical_system st = internal::blend_weights(s, next_t);
           internal::Positions z = y;
@@ -163,6 +163,20 @@ private:
 
   double seconds() const { return std::chrono::duration<double>(Clock::now() - m_start).count(); }
 
+  // The time limit and the progress callback, checked between sweeps and between Newton steps.
+  bool must_stop(Solver_report& r, double res)
+  {
+    if(r.cancelled) return true;
+    if(seconds() > m_options.max_seconds) return r.cancelled = true;
+    if(m_options.progress && seconds() - m_last_progress >= m_options.progress_interval)
+    {
+      m_last_progress = seconds();
+      const Solver_progress p{r.sweeps, r.newton_iterations, res, m_last_progress};
+      if(!m_options.progress(p)) return r.cancelled = true;
+    }
+    return false;
+  }
+
   // Newton steps until the residual is well below the tolerance or Newton stops descending;
   // returns false if the linear solver failed.
   bool newton(const internal::Spherical_system& s, internal::Positions& x, double& res, bool keep_positive,
@@ -170,7 +184,8 @@ private:
   {
     typedef internal::Tangent_newton<Linear_solver> Newton;
     Newton step(m_linear_solver);
-    while(r.newton_iterations < m_options.max_newton_iterations && res > 1e-2 * m_options.tolerance)
+    while(r.newton_iterations < m_options.max_newton_iterations && res > 1e-2 * m_options.tolerance
+          && !must_stop(r, res))
     {
       const auto outcome = step.step(s, x, res, keep_positive);
       if(outcome == Newton::SOLVER_FAILED) return res <= m_options.tolerance;
@@ -193,7 +208,6 @@ private:
     double window_start_residual = res;
     std::size_t window_start = r.sweeps, stalled_windows = 0;
     const std::size_t window = 10000, batch = 20;
-    double last_progress = seconds();
     // While `guard` holds, a relaxation batch that tangles an untangled embedding is undone
     // and Newton continues instead; the guard is dropped when Newton cannot go on either.
     bool guard = true, reverted = false;
@@ -211,14 +225,7 @@ private:
         newton_threshold = 0.1 * res;
       }
       reverted = false;
-      if(r.sweeps >= m_options.max_sweeps) break;
-      if(seconds() > m_options.max_seconds) { r.cancelled = true; break; }
-      if(m_options.progress && seconds() - last_progress >= m_options.progress_interval)
-      {
-        last_progress = seconds();
-        Solver_progress p{r.sweeps, r.newton_iterations, res, last_progress};
-        if(!m_options.progress(p)) { r.cancelled = true; break; }
-      }
+      if(r.sweeps >= m_options.max_sweeps || must_stop(r, res)) break;
       if(guard && positive) before = x;
       for(std::size_t k = 0; k < batch; ++k)
       {
@@ -251,6 +258,7 @@ private:
   }
 
   Clock::time_point m_start;
+  double m_last_progress = 0;
   Solver_options m_options;
   Linear_solver m_linear_solver;
 };

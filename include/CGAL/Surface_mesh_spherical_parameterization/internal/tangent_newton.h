@@ -69,7 +69,7 @@ public:
     Positions trial(n);
     const double merit = residual_norms(s, x).second;
     bool factored = false;
-    for(double shift : {0., 1e-6, 1e-3, 1e-1, 1., 10.})
+    for(double shift : {0., 1e-4, 1e-1, 10.})
     {
       Matrix A(static_cast<std::size_t>(m), static_cast<std::size_t>(m));
       assemble(s, x, t1, t2, id1, id2, shift, A, B);

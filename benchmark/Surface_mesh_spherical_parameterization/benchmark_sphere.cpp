@@ -1,0 +1,195 @@
+// Prints one table row per mesh and weight: vertices, time per stage, total, peak memory,
+// iterations, residual, verdict and distortion. Each run is a child process (this program
+// with --single), so that peak memory is per run.
+//
+//   benchmark_sphere [--weights tutte,inverse-length,...] [--max-seconds S] [--loop N] [MESH ...]
+//
+// Without meshes: the 12 development meshes of ../shared/meshes if present, else the bundled
+// ones. --loop N adds N Loop subdivisions of the first mesh (a scaling series) and prints the
+// growth exponent of the total time.
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/surface_mesh_spherical_parameterization.h>
+
+#include <boost/program_options.hpp>
+#include <nlohmann/json.hpp>
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+namespace SMSP = CGAL::Surface_mesh_spherical_parameterization;
+namespace po = boost::program_options;
+using json = nlohmann::json;
+
+namespace {
+
+double since(std::chrono::steady_clock::time_point t)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+SMSP::Weight_type parse_weights(const std::string& name)
+{
+  for(SMSP::Weight_type w : {SMSP::Weight_type::TUTTE, SMSP::Weight_type::COTANGENT, SMSP::Weight_type::INVERSE_LENGTH,
+                             SMSP::Weight_type::AUTHALIC})
+    if(name == SMSP::weight_type_name(w)) return w;
+  throw std::runtime_error("unknown weights " + name);
+}
+
+// One run, in this process; prints one JSON line.
+int single(const std::string& file, const std::string& weights, double max_seconds)
+{
+  const auto start = std::chrono::steady_clock::now();
+  Mesh mesh;
+  const SMSP::Validation_report v = SMSP::IO::read_triangle_mesh(file, mesh);
+  const double read = since(start);
+  json row = {{"mesh", file}, {"weights", weights}, {"read", read}};
+  if(!v.is_valid())
+  {
+    row["verdict"] = v.message;
+    std::cout << row.dump() << std::endl;
+    return 0;
+  }
+  auto spm = mesh.add_property_map<Mesh::Vertex_index, K::Point_3>("v:smsp_sphere").first;
+  const SMSP::Parameterization_result r =
+    SMSP::parameterize(mesh, spm, SMSP::weight_type(parse_weights(weights), CGAL::parameters::maximum_running_time(max_seconds)));
+  const double total = since(start);
+  const SMSP::Distortion_measures d = SMSP::measure_distortion(mesh, spm);
+  rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  row.update({{"vertices", num_vertices(mesh)}, {"validate", r.timings.validate}, {"weights_time", r.timings.weights},
+              {"initial", r.timings.initial}, {"solve", r.timings.solve}, {"certify", r.timings.certify},
+              {"total", total}, {"peak_mb", usage.ru_maxrss / 1024.}, {"sweeps", r.solver.sweeps},
+              {"newton", r.solver.newton_iterations}, {"residual", r.solver.residual},
+              {"verdict", r.is_valid() ? "certified" : (r.certificate.is_bijective ? "bijective, not converged" : r.certificate.verdict())},
+              {"angle", d.angle.mean}, {"area", d.area.mean}, {"length", d.length.mean}});
+  std::cout << row.dump() << std::endl;
+  return 0;
+}
+
+json run_child(const std::string& self, const std::string& file, const std::string& weights, double max_seconds)
+{
+  const std::string command = "'" + self + "' --single '" + file + "' --weights " + weights + " --max-seconds "
+                              + std::to_string(max_seconds);
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string out;
+  char buffer[4096];
+  while(pipe && fgets(buffer, sizeof(buffer), pipe)) out += buffer;
+  const int status = pipe ? pclose(pipe) : -1;
+  const std::size_t brace = out.rfind("{\"");
+  if(status != 0 || brace == std::string::npos)
+    return {{"mesh", file}, {"weights", weights}, {"verdict", "child process failed (status " + std::to_string(status) + ")"}};
+  return json::parse(out.substr(brace));
+}
+
+std::string base_name(const std::string& path)
+{
+  const std::size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+void print_row(const json& r)
+{
+  auto num = [&](const char* key, int precision) {
+    std::ostringstream s;
+    if(r.contains(key)) s << std::fixed << std::setprecision(precision) << r[key].get<double>();
+    else s << "-";
+    return s.str();
+  };
+  std::ostringstream res;
+  if(r.contains("residual")) res << std::scientific << std::setprecision(1) << r["residual"].get<double>();
+  const double bytes_per_vertex = r.contains("vertices") ? r["peak_mb"].get<double>() * 1048576. / r["vertices"].get<double>() : 0;
+  std::cout << "| " << base_name(r["mesh"]) << " | " << (r.contains("vertices") ? std::to_string(r["vertices"].get<long>()) : "-")
+            << " | " << r["weights"].get<std::string>() << " | " << num("read", 2) << " | " << num("validate", 2) << " | "
+            << num("weights_time", 2) << " | " << num("initial", 2) << " | " << num("solve", 2) << " | " << num("certify", 2)
+            << " | " << num("total", 2) << " | " << num("peak_mb", 0) << " | " << std::fixed << std::setprecision(0)
+            << bytes_per_vertex << " | " << (r.contains("sweeps") ? std::to_string(r["sweeps"].get<long>()) : "-") << " | "
+            << (r.contains("newton") ? std::to_string(r["newton"].get<long>()) : "-") << " | " << res.str() << " | "
+            << r["verdict"].get<std::string>() << " | " << num("angle", 1) << " | " << num("area", 2) << " | "
+            << num("length", 2) << " |" << std::endl;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::string weights_list = "tutte,inverse-length,authalic,cotangent", single_file;
+  double max_seconds = 600;
+  int loops = 0;
+  std::vector<std::string> files;
+  po::options_description options("benchmark_sphere [options] [MESH ...]");
+  options.add_options()("help,h", "print this help")
+    ("weights", po::value<std::string>(&weights_list), "comma-separated weight types")
+    ("max-seconds", po::value<double>(&max_seconds), "time limit of each solve")
+    ("loop", po::value<int>(&loops), "Loop subdivisions of the first mesh for a scaling series")
+    ("single", po::value<std::string>(&single_file), "run one mesh in this process (used internally)")
+    ("files", po::value<std::vector<std::string>>(&files), "meshes");
+  po::positional_options_description positional;
+  positional.add("files", -1);
+  po::variables_map vm;
+  try { po::store(po::command_line_parser(argc, argv).options(options).positional(positional).run(), vm); po::notify(vm); }
+  catch(const std::exception& e) { std::cerr << e.what() << std::endl; return EXIT_FAILURE; }
+  if(vm.count("help")) { std::cout << options << std::endl; return EXIT_SUCCESS; }
+  if(!single_file.empty()) return single(single_file, weights_list, max_seconds);
+
+  if(files.empty())
+  {
+    const std::string shared = "../shared/meshes/";
+    std::ifstream probe(shared + "README.md");
+    if(probe)
+      for(const char* m : {"dragknob", "knight", "hand", "triceratops", "spot", "fandisk", "fsaverage5_lh_pial",
+                           "bunny_closed", "armadillo", "horse", "igea", "armadillo_loop1"})
+        files.push_back(shared + m + ".off");
+    else
+    {
+      std::cout << "NOTICE: ../shared/meshes not found; benchmarking the bundled meshes" << std::endl;
+      for(const char* m : {"dragknob", "spot"}) files.push_back(std::string("examples/Surface_mesh_spherical_parameterization/data/") + m + ".off");
+    }
+  }
+  std::vector<std::pair<double, double>> series;  // (vertices, total seconds) of the Loop series
+  if(loops > 0)
+  {
+    Mesh mesh;
+    if(!SMSP::IO::read_triangle_mesh(files.front(), mesh).is_valid()) { std::cerr << "cannot read " << files.front() << std::endl; return EXIT_FAILURE; }
+    for(int k = 1; k <= loops; ++k)
+    {
+      CGAL::Subdivision_method_3::Loop_subdivision(mesh, CGAL::parameters::number_of_iterations(1));
+      const std::string out = "loop" + std::to_string(k) + "_" + base_name(files.front());
+      CGAL::IO::write_polygon_mesh(out, mesh, CGAL::parameters::stream_precision(17));
+      files.push_back(out);
+    }
+  }
+  std::vector<std::string> weights;
+  for(std::stringstream ws(weights_list); ws.good();) { std::string w; std::getline(ws, w, ','); weights.push_back(w); }
+  std::cout << "| mesh | V | weights | read s | validate s | weights s | initial s | solve s | certify s | total s | peak MB | "
+               "bytes/vertex | sweeps | Newton | residual | verdict | angle dist. deg | area dist. | length dist. |\n"
+               "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|" << std::endl;
+  for(const std::string& f : files)
+    for(const std::string& w : weights)
+    {
+      const json r = run_child(argv[0], f, w, max_seconds);
+      print_row(r);
+      if(loops > 0 && w == weights.front() && r.contains("vertices") && f != files.front())
+        series.emplace_back(r["vertices"].get<double>(), r["total"].get<double>());
+    }
+  if(series.size() >= 2)
+  {
+    const double e = std::log(series.back().second / series.front().second) / std::log(series.back().first / series.front().first);
+    std::cout << "growth exponent of the total time over the Loop series (" << weights.front() << "): " << std::setprecision(3) << e << std::endl;
+  }
+  return EXIT_SUCCESS;
+}
