@@ -99,7 +99,7 @@ public:
     for(std::size_t i = 0; i < s.n; ++i) if(unknown[i] == -1) unknown[i] = m++;
     if(m > 0)
     {
-      Matrix A(static_cast<std::size_t>(m), static_cast<std::size_t>(m));
+      Matrix A(static_cast<int>(m));  // the (rows, columns) constructor of CGAL 5.5.1 reads an uninitialized flag
       Vector bu(m), bv(m), xu(m), xv(m);
       for(std::size_t i = 0; i < s.n; ++i)
       {

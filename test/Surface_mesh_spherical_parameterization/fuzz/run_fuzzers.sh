@@ -24,9 +24,19 @@ else
 fi
 head -c 400 /dev/zero > "$work/certify/zeros"
 for target in read certify; do
+  fuzzer=$build/test/Surface_mesh_spherical_parameterization/fuzz_$target
+  # Inputs that once failed (regressions/<target>-*) must pass first.
+  for r in "$here"/regressions/"$target"-*; do
+    [ -e "$r" ] || continue
+    "$fuzzer" "$r" > "$work/regression.log" 2>&1 || { cat "$work/regression.log"; echo "regression $r fails"; exit 1; }
+    echo "regression $(basename "$r"): passes"
+  done
   echo "== fuzz_$target: $seconds s"
-  "$build/test/Surface_mesh_spherical_parameterization/fuzz_$target" "$work/$target" \
-    -max_total_time="$seconds" -rss_limit_mb=4096 -timeout=30 -print_final_stats=1 \
-    -artifact_prefix="$work/artifacts/" 2>&1 | grep -E "^#[0-9]+.*(DONE|pulse)|stat::number_of_executed_units|ERROR|SUMMARY|crash|Test unit" | tail -n 4
-  [ "${PIPESTATUS[0]}" -eq 0 ] || { echo "fuzz_$target found a failure: see $work/artifacts"; exit 1; }
+  if ! "$fuzzer" "$work/$target" -max_total_time="$seconds" -rss_limit_mb=4096 -timeout=30 -print_final_stats=1 \
+       -artifact_prefix="$work/artifacts/" > "$work/$target.log" 2>&1; then
+    grep -E "ERROR|SUMMARY|runtime error|Test unit" "$work/$target.log" | head -n 20
+    echo "fuzz_$target found a failure: see $work/artifacts"
+    exit 1
+  fi
+  grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$work/$target.log"
 done

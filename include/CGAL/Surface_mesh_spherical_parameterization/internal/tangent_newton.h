@@ -71,7 +71,7 @@ public:
     bool factored = false;
     for(double shift : {0., 1e-4, 1e-1, 10.})
     {
-      Matrix A(static_cast<std::size_t>(m), static_cast<std::size_t>(m));
+      Matrix A(static_cast<int>(m));  // the (rows, columns) constructor of CGAL 5.5.1 reads an uninitialized flag
       assemble(s, x, t1, t2, id1, id2, shift, A, B);
       double det = 1;
       bool solved = m_solver.factor(A, det) && m_solver.linear_solver(B, D) && det == 1;
