@@ -9,6 +9,8 @@ here=$(cd "$(dirname "$0")" && pwd)
 data=$here/../data
 shared=$here/../../../../shared/meshes
 work=$build/fuzz_work
+# A failed allocation must reach the code as std::bad_alloc, as it does outside ASan.
+export ASAN_OPTIONS=allocator_may_return_null=1
 rm -rf "$work" && mkdir -p "$work/read" "$work/certify" "$work/artifacts"
 add() {  # add FILE to the read corpus with its format byte
   local f=$1 b

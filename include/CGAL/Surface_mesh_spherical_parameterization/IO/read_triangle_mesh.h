@@ -19,6 +19,8 @@
 #include <CGAL/boost/graph/helpers.h>
 
 #include <fstream>
+#include <new>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -31,8 +33,9 @@ namespace IO {
 /// if it is a valid closed genus-0 triangle mesh, builds `tm` from it.
 ///
 /// Reading goes through `CGAL::IO::read_polygon_soup()` (OFF, OBJ, PLY, STL, TS, VTP, 3MF).
-/// When that reader refuses a file, an ASCII OFF or OBJ file is scanned to name the defect
-/// (non-finite coordinate, index out of range, truncation). The vertex order of the file is kept.
+/// ASCII OFF files are scanned first (CGAL's OFF reader trusts the counts and indices it reads),
+/// and when the reader refuses an OBJ file, it is scanned to name the defect (non-finite
+/// coordinate, index out of range, truncation). The vertex order of the file is kept.
 ///
 /// \tparam TriangleMesh a model of `MutableFaceGraph` with an internal point property map
 ///
@@ -57,7 +60,26 @@ Validation_report read_triangle_mesh(const std::string& filename, TriangleMesh& 
   }
   std::vector<Point> points;
   std::vector<std::vector<std::size_t>> polygons;
-  if(!CGAL::IO::read_polygon_soup(filename, points, polygons, CGAL::parameters::verbose(false)))
+  if(internal::is_ascii_off(filename))
+  {
+    std::ifstream in(filename);
+    const Validation_report scan = internal::scan_off(in);
+    if(scan.status != OK) return scan;
+  }
+  bool read = false;
+  try
+  {
+    read = CGAL::IO::read_polygon_soup(filename, points, polygons, CGAL::parameters::verbose(false));
+  }
+  catch(const std::bad_alloc&)  // CGAL's readers allocate what a header or a face size claims
+  {
+    return internal::fail(Validation_report(), ERROR_MALFORMED_FILE, "a count in the file is too large to be real");
+  }
+  catch(const std::length_error&)
+  {
+    return internal::fail(Validation_report(), ERROR_MALFORMED_FILE, "a count in the file is too large to be real");
+  }
+  if(!read)
     return internal::diagnose_unreadable_file(filename);
   Validation_report r = validate_polygon_soup(points, polygons);
   if(triangulate && r.status == ERROR_NOT_TRIANGLE_MESH)

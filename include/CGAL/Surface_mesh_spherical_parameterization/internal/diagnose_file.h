@@ -37,7 +37,10 @@ inline std::string extension_of(const std::string& filename)
   return ext;
 }
 
-inline Validation_report diagnose_off(std::istream& in)
+// Finds the first defect of ASCII OFF text; the status stays OK if there is none. Run before
+// CGAL's OFF reader too, which allocates what the header and each face size claim, and converts
+// negative or fractional indices to unsigned integers without a check.
+inline Validation_report scan_off(std::istream& in)
 {
   Validation_report r;
   std::vector<std::string> tokens;
@@ -56,6 +59,8 @@ inline Validation_report diagnose_off(std::istream& in)
      || !parse_number(tokens[k + 2], ne))
     return fail(r, ERROR_MALFORMED_FILE, "no valid OFF header (counts of vertices, faces, edges)");
   k += 3;
+  if(nv < 0 || nf < 0 || nv != std::floor(nv) || nf != std::floor(nf))
+    return fail(r, ERROR_MALFORMED_FILE, "the OFF header counts are not non-negative integers");
   r.vertices = static_cast<std::size_t>(nv);
   r.faces = static_cast<std::size_t>(nf);
   for(std::size_t v = 0; v < r.vertices; ++v)
@@ -92,7 +97,7 @@ inline Validation_report diagnose_off(std::istream& in)
       if(k >= tokens.size() || lines[k] != ln)
         return fail(r, ERROR_MALFORMED_FILE, "truncated face " + std::to_string(f) + " (line "
                                              + std::to_string(ln) + ")");
-      if(!parse_number(tokens[k], idx))
+      if(!parse_number(tokens[k], idx) || idx != std::floor(idx))
         return fail(r, ERROR_MALFORMED_FILE, "line " + std::to_string(ln) + ": '" + tokens[k]
                                              + "' is not a vertex index");
       if(idx < 0 || idx >= nv)
@@ -102,7 +107,16 @@ inline Validation_report diagnose_off(std::istream& in)
     }
     while(k < tokens.size() && lines[k] == ln) ++k;
   }
-  return fail(r, ERROR_MALFORMED_FILE, "CGAL's OFF reader rejected the file");
+  return r;
+}
+
+inline bool is_ascii_off(const std::string& filename)
+{
+  if(extension_of(filename) != "off") return false;
+  std::ifstream in(filename);
+  std::string first;
+  std::getline(in, first);
+  return first.find("BINARY") == std::string::npos;
 }
 
 inline Validation_report diagnose_obj(std::istream& in)
@@ -152,7 +166,11 @@ inline Validation_report diagnose_unreadable_file(const std::string& filename)
 {
   std::ifstream in(filename);
   const std::string ext = extension_of(filename);
-  if(ext == "off") return diagnose_off(in);
+  if(ext == "off")
+  {
+    const Validation_report r = scan_off(in);
+    return r.status != OK ? r : fail(r, ERROR_MALFORMED_FILE, "CGAL's OFF reader rejected the file");
+  }
   if(ext == "obj") return diagnose_obj(in);
   static const char* const known[] = {"ply", "stl", "ts", "vtp", "3mf"};
   for(const char* k : known)
