@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Builds the seed corpora (bundled meshes and broken inputs, plus ../shared/meshes/bad and the
-# small shared meshes when present) and runs each fuzzer for SECONDS (default 60) per target.
-# Usage: run_fuzzers.sh BUILD_DIR [SECONDS]
+# small shared meshes when present) and runs each fuzzer with a fixed seed for a fixed number
+# of executions (about a minute each on a 2-core machine), so that a run is reproducible.
+# Usage: run_fuzzers.sh BUILD_DIR [SCALE]   (SCALE multiplies the numbers of executions)
 set -euo pipefail
 build=$1
-seconds=${2:-60}
+scale=${2:-1}
 here=$(cd "$(dirname "$0")" && pwd)
 data=$here/../data
 shared=$here/../../../../shared/meshes
@@ -25,7 +26,9 @@ else
   echo "NOTICE: ../shared/meshes not found; seeds from the bundled data only"
 fi
 head -c 400 /dev/zero > "$work/certify/zeros"
+runs_read=$((6000 * scale)); runs_certify=$((400000 * scale))
 for target in read certify; do
+  runs_var=runs_$target; runs=${!runs_var}
   fuzzer=$build/test/Surface_mesh_spherical_parameterization/fuzz_$target
   # Inputs that once failed (regressions/<target>-*) must pass first.
   for r in "$here"/regressions/"$target"-*; do
@@ -33,8 +36,8 @@ for target in read certify; do
     "$fuzzer" "$r" > "$work/regression.log" 2>&1 || { cat "$work/regression.log"; echo "regression $r fails"; exit 1; }
     echo "regression $(basename "$r"): passes"
   done
-  echo "== fuzz_$target: $seconds s"
-  if ! "$fuzzer" "$work/$target" -max_total_time="$seconds" -rss_limit_mb=4096 -timeout=30 -print_final_stats=1 \
+  echo "== fuzz_$target: $runs executions, seed 1"
+  if ! "$fuzzer" "$work/$target" -seed=1 -runs="$runs" -rss_limit_mb=4096 -timeout=30 -print_final_stats=1 \
        -artifact_prefix="$work/artifacts/" > "$work/$target.log" 2>&1; then
     grep -E "ERROR|SUMMARY|runtime error|Test unit" "$work/$target.log" | head -n 20
     echo "fuzz_$target found a failure: see $work/artifacts"

@@ -61,6 +61,9 @@ inline Validation_report scan_off(std::istream& in)
   k += 3;
   if(nv < 0 || nf < 0 || nv != std::floor(nv) || nf != std::floor(nf))
     return fail(r, ERROR_MALFORMED_FILE, "the OFF header counts are not non-negative integers");
+  if(nv > double(tokens.size()) || nf > double(tokens.size()))
+    return fail(r, ERROR_MALFORMED_FILE, "truncated: the header promises " + tokens[k - 3] + " vertices and "
+                                         + tokens[k - 2] + " faces, more than the file holds");
   r.vertices = static_cast<std::size_t>(nv);
   r.faces = static_cast<std::size_t>(nf);
   for(std::size_t v = 0; v < r.vertices; ++v)
@@ -89,7 +92,7 @@ inline Validation_report scan_off(std::istream& in)
       return fail(r, ERROR_MALFORMED_FILE, "truncated: the header promises " + std::to_string(r.faces)
                                            + " faces, the file ends after " + std::to_string(f));
     const std::size_t ln = lines[k];
-    if(!parse_number(tokens[k++], deg) || deg < 1)
+    if(!parse_number(tokens[k++], deg) || deg < 1 || deg != std::floor(deg) || deg > double(tokens.size() - k))
       return fail(r, ERROR_MALFORMED_FILE, "line " + std::to_string(ln) + ": bad face size");
     for(std::size_t c = 0; c < static_cast<std::size_t>(deg); ++c, ++k)
     {
