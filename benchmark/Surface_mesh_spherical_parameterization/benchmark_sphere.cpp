@@ -2,8 +2,11 @@
 // iterations, residual, verdict and distortion. Each run is a child process (this program
 // with --single), so that peak memory is per run.
 //
-//   benchmark_sphere [--weights tutte,inverse-length,...] [--max-seconds S] [--loop N] [MESH ...]
+//   benchmark_sphere [--weights tutte,inverse-length,...] [--solver multilevel|relaxation-newton]
+//                    [--backend ldlt,lu,cholmod,umfpack] [--max-seconds S] [--loop N] [MESH ...]
 //
+// --backend compares the sparse linear solvers of the Newton steps (CHOLMOD and UMFPACK only
+// if CMake found SuiteSparse: SMSP_HAS_SUITESPARSE).
 // Without meshes: the 12 development meshes of ../shared/meshes if present, else the bundled
 // ones. --loop N adds N Loop subdivisions of the first mesh (a scaling series) and prints the
 // growth exponent of the total time.
@@ -13,6 +16,12 @@
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/surface_mesh_spherical_parameterization.h>
+
+#include <Eigen/SparseLU>
+#ifdef SMSP_HAS_SUITESPARSE
+#include <Eigen/CholmodSupport>
+#include <Eigen/UmfPackSupport>
+#endif
 
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
@@ -50,14 +59,36 @@ SMSP::Weight_type parse_weights(const std::string& name)
   throw std::runtime_error("unknown weights " + name);
 }
 
+typedef CGAL::Eigen_sparse_matrix<double>::EigenType Sparse;
+template <typename EigenSolver> using Traits = CGAL::Eigen_solver_traits<EigenSolver>;
+
+// The nonlinear solver and its linear backend named on the command line.
+template <typename Run>
+SMSP::Parameterization_result with_solver(const std::string& solver, const std::string& backend, Run run)
+{
+  auto pick = [&](auto traits) {
+    typedef decltype(traits) T;
+    if(solver == "relaxation-newton") return run(SMSP::Relaxation_Newton_solver<T>());
+    return run(SMSP::Multilevel_solver<T>());
+  };
+  if(backend == "lu") return pick(Traits<Eigen::SparseLU<Sparse, Eigen::COLAMDOrdering<int> > >());
+#ifdef SMSP_HAS_SUITESPARSE
+  if(backend == "cholmod") return pick(Traits<Eigen::CholmodSimplicialLDLT<Sparse> >());
+  if(backend == "umfpack") return pick(Traits<Eigen::UmfPackLU<Sparse> >());
+#endif
+  if(backend != "ldlt") throw std::runtime_error("backend " + backend + " not available in this build");
+  return pick(Traits<Eigen::SimplicialLDLT<Sparse> >());
+}
+
 // One run, in this process; prints one JSON line.
-int single(const std::string& file, const std::string& weights, double max_seconds)
+int single(const std::string& file, const std::string& weights, const std::string& solver, const std::string& backend,
+           double max_seconds)
 {
   const auto start = std::chrono::steady_clock::now();
   Mesh mesh;
   const SMSP::Validation_report v = SMSP::IO::read_triangle_mesh(file, mesh);
   const double read = since(start);
-  json row = {{"mesh", file}, {"weights", weights}, {"read", read}};
+  json row = {{"mesh", file}, {"weights", weights}, {"solver", solver}, {"backend", backend}, {"read", read}};
   if(!v.is_valid())
   {
     row["verdict"] = v.message;
@@ -65,26 +96,32 @@ int single(const std::string& file, const std::string& weights, double max_secon
     return 0;
   }
   auto spm = mesh.add_property_map<Mesh::Vertex_index, K::Point_3>("v:smsp_sphere").first;
-  const SMSP::Parameterization_result r =
-    SMSP::parameterize(mesh, spm, SMSP::weight_type(parse_weights(weights), CGAL::parameters::maximum_running_time(max_seconds)));
+  const SMSP::Parameterization_result r = with_solver(solver, backend, [&](auto s) {
+    return SMSP::parameterize(mesh, spm, SMSP::nonlinear_solver(s, SMSP::weight_type(parse_weights(weights),
+                                                                 CGAL::parameters::maximum_running_time(max_seconds))));
+  });
   const double total = since(start);
   const SMSP::Distortion_measures d = SMSP::measure_distortion(mesh, spm);
   rusage usage;
   getrusage(RUSAGE_SELF, &usage);
+  std::ostringstream levels;
+  for(const SMSP::Level_report& l : r.solver.levels)
+    levels << (levels.tellp() > 0 ? " " : "") << l.vertices << ":" << l.newton_iterations << "/" << l.sweeps;
   row.update({{"vertices", num_vertices(mesh)}, {"validate", r.timings.validate}, {"weights_time", r.timings.weights},
               {"initial", r.timings.initial}, {"solve", r.timings.solve}, {"certify", r.timings.certify},
               {"total", total}, {"peak_mb", usage.ru_maxrss / 1024.}, {"sweeps", r.solver.sweeps},
-              {"newton", r.solver.newton_iterations}, {"residual", r.solver.residual},
+              {"newton", r.solver.newton_iterations}, {"residual", r.solver.residual}, {"levels", levels.str()},
               {"verdict", r.is_valid() ? "certified" : (r.certificate.is_bijective ? "bijective, not converged" : r.certificate.verdict())},
               {"angle", d.angle.mean}, {"area", d.area.mean}, {"length", d.length.mean}});
   std::cout << row.dump() << std::endl;
   return 0;
 }
 
-json run_child(const std::string& self, const std::string& file, const std::string& weights, double max_seconds)
+json run_child(const std::string& self, const std::string& file, const std::string& weights, const std::string& solver,
+               const std::string& backend, double max_seconds)
 {
-  const std::string command = "'" + self + "' --single '" + file + "' --weights " + weights + " --max-seconds "
-                              + std::to_string(max_seconds);
+  const std::string command = "'" + self + "' --single '" + file + "' --weights " + weights + " --solver " + solver
+                              + " --backend " + backend + " --max-seconds " + std::to_string(max_seconds);
   FILE* pipe = popen(command.c_str(), "r");
   std::string out;
   char buffer[4096];
@@ -92,7 +129,8 @@ json run_child(const std::string& self, const std::string& file, const std::stri
   const int status = pipe ? pclose(pipe) : -1;
   const std::size_t brace = out.rfind("{\"");
   if(status != 0 || brace == std::string::npos)
-    return {{"mesh", file}, {"weights", weights}, {"verdict", "child process failed (status " + std::to_string(status) + ")"}};
+    return {{"mesh", file}, {"weights", weights}, {"solver", solver}, {"backend", backend},
+            {"verdict", "child process failed (status " + std::to_string(status) + ")"}};
   return json::parse(out.substr(brace));
 }
 
@@ -114,11 +152,13 @@ void print_row(const json& r)
   if(r.contains("residual")) res << std::scientific << std::setprecision(1) << r["residual"].get<double>();
   const double bytes_per_vertex = r.contains("vertices") ? r["peak_mb"].get<double>() * 1048576. / r["vertices"].get<double>() : 0;
   std::cout << "| " << base_name(r["mesh"]) << " | " << (r.contains("vertices") ? std::to_string(r["vertices"].get<long>()) : "-")
-            << " | " << r["weights"].get<std::string>() << " | " << num("read", 2) << " | " << num("validate", 2) << " | "
+            << " | " << r["weights"].get<std::string>() << " | " << r["solver"].get<std::string>() << " / "
+            << r["backend"].get<std::string>() << " | " << num("read", 2) << " | " << num("validate", 2) << " | "
             << num("weights_time", 2) << " | " << num("initial", 2) << " | " << num("solve", 2) << " | " << num("certify", 2)
             << " | " << num("total", 2) << " | " << num("peak_mb", 0) << " | " << std::fixed << std::setprecision(0)
             << bytes_per_vertex << " | " << (r.contains("sweeps") ? std::to_string(r["sweeps"].get<long>()) : "-") << " | "
-            << (r.contains("newton") ? std::to_string(r["newton"].get<long>()) : "-") << " | " << res.str() << " | "
+            << (r.contains("newton") ? std::to_string(r["newton"].get<long>()) : "-") << " | "
+            << (r.contains("levels") ? r["levels"].get<std::string>() : "-") << " | " << res.str() << " | "
             << r["verdict"].get<std::string>() << " | " << num("angle", 1) << " | " << num("area", 2) << " | "
             << num("length", 2) << " |" << std::endl;
 }
@@ -127,13 +167,20 @@ void print_row(const json& r)
 
 int main(int argc, char** argv)
 {
-  std::string weights_list = "tutte,inverse-length,authalic,cotangent", single_file;
+  std::string weights_list = "tutte,inverse-length,authalic,cotangent", single_file, solver = "multilevel",
+              backends_list = "ldlt";
   double max_seconds = 600;
   int loops = 0;
   std::vector<std::string> files;
   po::options_description options("benchmark_sphere [options] [MESH ...]");
   options.add_options()("help,h", "print this help")
     ("weights", po::value<std::string>(&weights_list), "comma-separated weight types")
+    ("solver", po::value<std::string>(&solver), "multilevel | relaxation-newton")
+    ("backend", po::value<std::string>(&backends_list), "comma-separated linear solvers: ldlt, lu"
+#ifdef SMSP_HAS_SUITESPARSE
+     ", cholmod, umfpack"
+#endif
+    )
     ("max-seconds", po::value<double>(&max_seconds), "time limit of each solve")
     ("loop", po::value<int>(&loops), "Loop subdivisions of the first mesh for a scaling series")
     ("single", po::value<std::string>(&single_file), "run one mesh in this process (used internally)")
@@ -144,7 +191,7 @@ int main(int argc, char** argv)
   try { po::store(po::command_line_parser(argc, argv).options(options).positional(positional).run(), vm); po::notify(vm); }
   catch(const std::exception& e) { std::cerr << e.what() << std::endl; return EXIT_FAILURE; }
   if(vm.count("help")) { std::cout << options << std::endl; return EXIT_SUCCESS; }
-  if(!single_file.empty()) return single(single_file, weights_list, max_seconds);
+  if(!single_file.empty()) return single(single_file, weights_list, solver, backends_list, max_seconds);
 
   if(files.empty())
   {
@@ -173,19 +220,25 @@ int main(int argc, char** argv)
       files.push_back(out);
     }
   }
-  std::vector<std::string> weights;
-  for(std::stringstream ws(weights_list); ws.good();) { std::string w; std::getline(ws, w, ','); weights.push_back(w); }
-  std::cout << "| mesh | V | weights | read s | validate s | weights s | initial s | solve s | certify s | total s | peak MB | "
-               "bytes/vertex | sweeps | Newton | residual | verdict | angle dist. deg | area dist. | length dist. |\n"
-               "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|" << std::endl;
+  auto split = [](const std::string& list) {
+    std::vector<std::string> items;
+    for(std::stringstream ws(list); ws.good();) { std::string w; std::getline(ws, w, ','); items.push_back(w); }
+    return items;
+  };
+  const std::vector<std::string> weights = split(weights_list), backends = split(backends_list);
+  std::cout << "Per level: vertices:Newton steps/relaxation sweeps, coarse to fine.\n\n"
+               "| mesh | V | weights | solver / backend | read s | validate s | weights s | initial s | solve s | certify s | total s | peak MB | "
+               "bytes/vertex | sweeps | Newton | per level | residual | verdict | angle dist. deg | area dist. | length dist. |\n"
+               "|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---|---:|---:|---:|" << std::endl;
   for(const std::string& f : files)
     for(const std::string& w : weights)
-    {
-      const json r = run_child(argv[0], f, w, max_seconds);
-      print_row(r);
-      if(loops > 0 && w == weights.front() && r.contains("vertices") && f != files.front())
-        series.emplace_back(r["vertices"].get<double>(), r["total"].get<double>());
-    }
+      for(const std::string& b : backends)
+      {
+        const json r = run_child(argv[0], f, w, solver, b, max_seconds);
+        print_row(r);
+        if(loops > 0 && w == weights.front() && b == backends.front() && r.contains("vertices") && f != files.front())
+          series.emplace_back(r["vertices"].get<double>(), r["total"].get<double>());
+      }
   if(series.size() >= 2)
   {
     const double e = std::log(series.back().second / series.front().second) / std::log(series.back().first / series.front().first);

@@ -122,7 +122,7 @@ int main(int argc, char** argv)
 
 int run(int argc, char** argv)
 {
-  std::string weights_name = "tutte", report_file;
+  std::string weights_name = "tutte", solver_name = "relaxation-newton", report_file;
   std::vector<std::string> files;
   bool verify_mode = false;
   po::options_description visible("spherical_parameterize [options] INPUT OUTPUT\n"
@@ -135,6 +135,9 @@ int run(int argc, char** argv)
     ("help,h", "print this help")
     ("weights,w", po::value<std::string>(&weights_name)->default_value("tutte"),
      "edge weights: tutte | cotangent | inverse-length | authalic")
+    ("solver", po::value<std::string>(&solver_name)->default_value("relaxation-newton"),
+     "nonlinear solver: relaxation-newton (from the stereographic map) | multilevel (coarse to fine "
+     "from the tetrahedron)")
     ("report,r", po::value<std::string>(&report_file), "write a JSON report: status, timings, iterations, "
      "residual, certificate, distortion")
     ("verify", po::bool_switch(&verify_mode), "certify SPHERE as an embedding of MESH (made by any program)")
@@ -164,12 +167,14 @@ int run(int argc, char** argv)
   else if(weights_name == "inverse-length") weights = SMSP::Weight_type::INVERSE_LENGTH;
   else if(weights_name == "authalic") weights = SMSP::Weight_type::AUTHALIC;
   else return fail("unknown weights '" + weights_name + "' (tutte, cotangent, inverse-length, authalic)");
+  if(solver_name != "multilevel" && solver_name != "relaxation-newton")
+    return fail("unknown solver '" + solver_name + "' (multilevel, relaxation-newton)");
 
   const auto start = std::chrono::steady_clock::now();
   Mesh mesh;
   const SMSP::Validation_report v = SMSP::IO::read_triangle_mesh(files[0], mesh, vm.count("triangulate") > 0);
   const double read_seconds = seconds_since(start);
-  json report = {{"input", files[0]}, {"output", files[1]}, {"weights", weights_name}};
+  json report = {{"input", files[0]}, {"output", files[1]}, {"weights", weights_name}, {"solver", solver_name}};
   if(!v.is_valid())
   {
     report["status"] = "error";
@@ -190,10 +195,14 @@ int run(int argc, char** argv)
   auto wm = mesh.add_property_map<Mesh::Edge_index, double>("e:smsp_weight", 0.).first;
   const double max_seconds = vm.count("max-seconds") ? vm["max-seconds"].as<double>()
                                                      : std::numeric_limits<double>::infinity();
-  const SMSP::Parameterization_result r = SMSP::parameterize(
-    mesh, spm,
-    SMSP::weight_type(weights, SMSP::edge_weight_map(wm, SMSP::progress_callback(progress)))
-      .maximum_running_time(max_seconds));
+  auto solve = [&](auto solver) {
+    return SMSP::parameterize(
+      mesh, spm,
+      SMSP::nonlinear_solver(solver, SMSP::weight_type(weights, SMSP::edge_weight_map(wm, SMSP::progress_callback(progress)))
+                                       .maximum_running_time(max_seconds)));
+  };
+  const SMSP::Parameterization_result r =
+    solver_name == "multilevel" ? solve(SMSP::Multilevel_solver<>()) : solve(SMSP::Relaxation_Newton_solver<>());
 
   const auto d0 = std::chrono::steady_clock::now();
   const SMSP::Distortion_measures distortion = SMSP::measure_distortion(mesh, spm);
@@ -232,6 +241,11 @@ int run(int argc, char** argv)
                                {"distortion", distortion_seconds}, {"write", write_seconds},
                                {"total", seconds_since(start)}};
   report["iterations"] = {{"relaxation_sweeps", r.solver.sweeps}, {"newton", r.solver.newton_iterations}};
+  report["levels"] = json::array();
+  for(const SMSP::Level_report& l : r.solver.levels)
+    report["levels"].push_back({{"vertices", l.vertices}, {"failed_insertions", l.failed_insertions},
+                                {"relaxation_sweeps", l.sweeps}, {"newton", l.newton_iterations},
+                                {"residual", l.residual}, {"seconds", l.seconds}});
   report["residual"] = r.solver.residual;
   report["min_alpha"] = r.solver.min_alpha;
   report["certificate"] = certificate_json(r.certificate);

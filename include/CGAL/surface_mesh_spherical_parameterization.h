@@ -12,6 +12,7 @@
 
 #include <CGAL/Surface_mesh_spherical_parameterization/Error_code.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/IO/read_triangle_mesh.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/Multilevel_solver.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Relaxation_Newton_solver.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Solver_report.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Stereographic_initializer.h>

@@ -8,6 +8,7 @@
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 
+#include <algorithm>
 #include <map>
 
 namespace SMSP = CGAL::Surface_mesh_spherical_parameterization;
@@ -15,15 +16,16 @@ namespace SMSP = CGAL::Surface_mesh_spherical_parameterization;
 static const SMSP::Weight_type required[] = {SMSP::Weight_type::TUTTE, SMSP::Weight_type::INVERSE_LENGTH,
                                              SMSP::Weight_type::AUTHALIC};
 
-static SMSP::Parameterization_result run(const std::string& file, SMSP::Weight_type w, bool print = true)
+template <typename Solver = SMSP::Relaxation_Newton_solver<> >
+static SMSP::Parameterization_result run(const std::string& file, SMSP::Weight_type w, Solver solver = Solver())
 {
   Mesh m;
   SMSP::Validation_report v = SMSP::IO::read_triangle_mesh(file, m);
   SMSP_CHECK(v.is_valid(), file << ": " << v.message);
   auto spm = m.add_property_map<Mesh::Vertex_index, Point_3>("v:smsp_sphere").first;
-  const SMSP::Parameterization_result r = SMSP::parameterize(m, spm, SMSP::weight_type(w));
-  if(print)
-    std::cout << file << " " << SMSP::weight_type_name(w) << ": " << r.solver.sweeps << " sweeps, "
+  const SMSP::Parameterization_result r = SMSP::parameterize(m, spm, SMSP::weight_type(w, SMSP::nonlinear_solver(solver)));
+  std::cout << file << " " << SMSP::weight_type_name(w) << (r.solver.levels.empty() ? "" : " multilevel") << ": "
+            << r.solver.sweeps << " sweeps, "
               << r.solver.newton_iterations << " Newton, residual " << r.solver.residual << ", "
               << r.timings.solve << " s, " << r.certificate.verdict() << std::endl;
   // Never a success without the certificate, and the certificate is reproducible from the map.
@@ -34,8 +36,50 @@ static SMSP::Parameterization_result run(const std::string& file, SMSP::Weight_t
   return r;
 }
 
+typedef SMSP::internal::Collapse_hierarchy Hierarchy;
+
+// A ring up to rotation: rotated to start at its smallest neighbour.
+static std::vector<std::pair<Hierarchy::Index, double> > canonical(const Hierarchy::Ring& ring)
+{
+  std::vector<std::pair<Hierarchy::Index, double> > r;
+  for(const auto& e : ring) r.emplace_back(e.vertex, e.weight);
+  std::rotate(r.begin(), std::min_element(r.begin(), r.end()), r.end());
+  return r;
+}
+
+// Simplification reaches the tetrahedron through sphere triangulations (F = 2V - 4 on every
+// level, every face counted once), and undoing every collapse gives back the input rings.
+static void test_hierarchy(const std::string& file)
+{
+  Mesh m;
+  SMSP::IO::read_triangle_mesh(file, m);
+  auto wm = m.add_property_map<Mesh::Edge_index, double>("e:w").first;
+  SMSP::compute_edge_weights(m, m.points(), wm, SMSP::Weight_type::INVERSE_LENGTH);
+  const std::vector<Hierarchy::Ring> input = SMSP::internal::counterclockwise_rings(m, get(CGAL::vertex_index, m), wm);
+  Hierarchy h(input);
+  SMSP_CHECK(h.simplify(), file << ": simplified");
+  SMSP_CHECK(h.number_of_vertices() == 4, file << ": down to the tetrahedron, not " << h.number_of_vertices());
+  std::vector<Hierarchy::Index> vertices, index;
+  for(std::size_t k = h.number_of_rounds(); k-- > 0;)
+  {
+    const auto records = h.round_records(k);
+    SMSP_CHECK(records.second > records.first, "round " << k << " collapses something");
+    for(std::size_t rec = records.second; rec-- > records.first;) h.undo(rec);
+    const SMSP::internal::Spherical_system s = h.system(vertices, index);
+    SMSP_CHECK(s.faces.size() == 2 * s.n - 4, "level of " << s.n << " vertices has " << s.faces.size() << " faces");
+  }
+  bool same = h.number_of_vertices() == input.size();
+  for(Hierarchy::Index v = 0; same && v < input.size(); ++v)
+    same = canonical(h.ring(v)) == canonical(input[v]);
+  SMSP_CHECK(same, file << ": undoing every collapse restores the rings and weights");
+  std::cout << file << ": " << h.number_of_rounds() << " rounds down to the tetrahedron, restored" << std::endl;
+}
+
 int main()
 {
+  test_hierarchy("data/dragknob.off");
+  test_hierarchy("data/spot.off");
+
   // Under the sanitizers (about ten times slower) the two smallest meshes stand for the four.
   const bool sanitizer_run = std::getenv("SMSP_SANITIZER_RUN") != nullptr;
   if(sanitizer_run) std::cout << "SMSP_SANITIZER_RUN: dragknob and spot only, no shared meshes" << std::endl;
@@ -72,19 +116,35 @@ int main()
     SMSP_CHECK(r.is_valid(), "inward spot: " << r.message);
   }
 
-  // A time limit stops the solver, and the result says so.
-  {
+  // The callback stops either solver, and the result says so; the map holds unit vectors.
+  auto cancel = [](auto solver, const char* name) {
     Mesh m;
     SMSP::IO::read_triangle_mesh("data/fandisk.off", m);
     auto spm = m.add_property_map<Mesh::Vertex_index, Point_3>("v:smsp_sphere").first;
     std::size_t calls = 0;
     SMSP::Progress_callback stop = [&calls](const SMSP::Solver_progress&) { ++calls; return false; };
-    SMSP::Relaxation_Newton_solver<> solver;
     solver.options().progress_interval = 0;
     const SMSP::Parameterization_result r =
       SMSP::parameterize(m, spm, SMSP::nonlinear_solver(solver, SMSP::progress_callback(stop)));
     SMSP_CHECK(r.status == SMSP::ERROR_NOT_CONVERGED && r.solver.cancelled && calls == 1,
-               "cancelled by the callback: " << r.message);
+               name << " cancelled by the callback: " << r.message);
+    bool unit = true;
+    for(auto v : vertices(m))
+      unit = unit && std::abs(CGAL::to_double(get(spm, v).x() * get(spm, v).x() + get(spm, v).y() * get(spm, v).y()
+                                              + get(spm, v).z() * get(spm, v).z()) - 1) < 1e-12;
+    SMSP_CHECK(unit, name << ": the last iterate is a unit vector per vertex");
+  };
+  cancel(SMSP::Relaxation_Newton_solver<>(), "Relaxation_Newton_solver");
+  cancel(SMSP::Multilevel_solver<>(), "Multilevel_solver");
+
+  // The multilevel solver: coarse to fine from the tetrahedron, certified.
+  for(SMSP::Weight_type w : required)
+  {
+    const SMSP::Parameterization_result r = run("data/spot.off", w, SMSP::Multilevel_solver<>());
+    SMSP_CHECK(r.is_valid(), "multilevel spot " << SMSP::weight_type_name(w) << ": " << r.message);
+    SMSP_CHECK(r.solver.levels.size() >= 5 && r.solver.levels.front().vertices == 4
+                 && r.solver.levels.back().vertices == 2930,
+               "multilevel spot: levels from the tetrahedron to the mesh");
   }
 
   const std::string shared = sanitizer_run ? std::string() : shared_meshes();
@@ -93,6 +153,11 @@ int main()
   else
     for(const char* name : {"knight", "hand"})
       for(SMSP::Weight_type w : required)
+      {
         run(shared + "/" + name + ".off", w);  // checks inside: a success must be certified
+        // Fingers and legs: the multilevel path on protrusions must certify.
+        const SMSP::Parameterization_result r = run(shared + "/" + name + ".off", w, SMSP::Multilevel_solver<>());
+        SMSP_CHECK(r.is_valid(), "multilevel " << name << " " << SMSP::weight_type_name(w) << ": " << r.message);
+      }
   return smsp_finish();
 }

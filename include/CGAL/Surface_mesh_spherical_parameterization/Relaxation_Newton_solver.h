@@ -10,6 +10,7 @@
 
 #include <CGAL/Surface_mesh_spherical_parameterization/Solver_report.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/Spherical_system.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/internal/Stop_condition.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/tangent_newton.h>
 
 #include <CGAL/Default.h>
@@ -17,7 +18,6 @@
 #include <Eigen/SparseLU>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -101,8 +101,9 @@ public:
   /// \cond SKIP_IN_MANUAL
   Solver_report solve_system(const internal::Spherical_system& s, internal::Positions& x)
   {
-    m_start = Clock::now();
-    m_last_progress = 0;
+    internal::Stop_condition stop(m_options);
+    stop.start();
+    m_stop = &stop;
     Solver_report r;
     for(auto& p : x)
     {
@@ -159,23 +160,8 @@ public:
   /// \endcond
 
 private:
-  typedef std::chrono::steady_clock Clock;
-
-  double seconds() const { return std::chrono::duration<double>(Clock::now() - m_start).count(); }
-
   // The time limit and the progress callback, checked between sweeps and between Newton steps.
-  bool must_stop(Solver_report& r, double res)
-  {
-    if(r.cancelled) return true;
-    if(seconds() > m_options.max_seconds) return r.cancelled = true;
-    if(m_options.progress && seconds() - m_last_progress >= m_options.progress_interval)
-    {
-      m_last_progress = seconds();
-      const Solver_progress p{r.sweeps, r.newton_iterations, res, m_last_progress};
-      if(!m_options.progress(p)) return r.cancelled = true;
-    }
-    return false;
-  }
+  bool must_stop(Solver_report& r, double res) { return (*m_stop)(r, res); }
 
   // Newton steps until the residual is well below the tolerance or Newton stops descending;
   // returns false if the linear solver failed.
@@ -257,8 +243,7 @@ private:
     return res;
   }
 
-  Clock::time_point m_start;
-  double m_last_progress = 0;
+  internal::Stop_condition* m_stop = nullptr;  // of the running solve_system()
   Solver_options m_options;
   Linear_solver m_linear_solver;
 };

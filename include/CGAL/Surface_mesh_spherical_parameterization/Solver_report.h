@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <functional>
 #include <limits>
+#include <vector>
 
 namespace CGAL {
 namespace Surface_mesh_spherical_parameterization {
@@ -44,6 +45,18 @@ struct Solver_options
 };
 
 /// \ingroup PkgSphericalParameterizationSolvers
+/// \brief what a multilevel solver did on one level of its hierarchy.
+struct Level_report
+{
+  std::size_t vertices = 0;           ///< vertices of the level
+  std::size_t failed_insertions = 0;  ///< re-inserted vertices for which no position kept their faces positive
+  std::size_t sweeps = 0;             ///< relaxation sweeps on the level
+  std::size_t newton_iterations = 0;  ///< Newton steps accepted on the level
+  double residual = 0;                ///< max norm of the level's equations when the level was left
+  double seconds = 0;                 ///< time spent on the level, re-insertions included
+};
+
+/// \ingroup PkgSphericalParameterizationSolvers
 /// \brief what a model of `SphericalNonlinearSolver` reports.
 struct Solver_report
 {
@@ -53,6 +66,7 @@ struct Solver_report
   double residual = std::numeric_limits<double>::infinity(); ///< final max norm of the 4n equations
   double min_alpha = 0;                     ///< smallest Lagrange multiplier alpha_i (a solution has all > 0)
   bool cancelled = false;                   ///< the progress callback or the time limit stopped the solve
+  std::vector<Level_report> levels;         ///< the levels a multilevel solver solved, coarse to fine (empty otherwise)
 };
 
 } // namespace Surface_mesh_spherical_parameterization

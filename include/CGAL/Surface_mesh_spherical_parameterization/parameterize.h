@@ -9,6 +9,7 @@
 /// \file parameterize.h
 
 #include <CGAL/Surface_mesh_spherical_parameterization/Error_code.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/Multilevel_solver.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Relaxation_Newton_solver.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Stereographic_initializer.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/named_parameters.h>
@@ -28,6 +29,13 @@ namespace CGAL {
 namespace Surface_mesh_spherical_parameterization {
 
 namespace internal {
+// `Solver::uses_initial_embedding`, true if the solver does not say.
+template <typename Solver, typename = void>
+struct uses_initial_embedding : std::true_type {};
+template <typename Solver>
+struct uses_initial_embedding<Solver, std::void_t<decltype(Solver::uses_initial_embedding)> >
+  : std::integral_constant<bool, Solver::uses_initial_embedding> {};
+
 inline std::string format_double(double x)
 {
   char buffer[32];
@@ -107,7 +115,7 @@ struct Parameterization_result
 ///     \cgalParamDefault{a dynamic property map}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{initializer}
-///     \cgalParamDescription{the start of the solver}
+///     \cgalParamDescription{the start of the solver, used only by solvers that use an initial embedding (not by `Multilevel_solver`)}
 ///     \cgalParamType{a model of `SphericalInitializer`}
 ///     \cgalParamDefault{`Stereographic_initializer<>`}
 ///   \cgalParamNEnd
@@ -183,14 +191,17 @@ Parameterization_result parameterize(TriangleMesh& tm, VertexSphereMap spm,
   r.timings.weights = since(t);
   if(r.weights.status != OK) return finish(r.weights.status, r.weights.message);
 
-  t = Clock::now();
-  auto init = choose_parameter(get_parameter(np, smsp_np::initializer), Stereographic_initializer<>());
-  const Error_code init_status = init.initialize(tm, vim, vpm, wm, spm);
-  r.timings.initial = since(t);
-  if(init_status != OK) return finish(init_status, std::string(get_error_message(init_status)) + " (initial embedding)");
+  auto solver = choose_parameter(get_parameter(np, smsp_np::nonlinear_solver), Relaxation_Newton_solver<>());
+  if constexpr(internal::uses_initial_embedding<decltype(solver)>::value)
+  {
+    t = Clock::now();
+    auto init = choose_parameter(get_parameter(np, smsp_np::initializer), Stereographic_initializer<>());
+    const Error_code init_status = init.initialize(tm, vim, vpm, wm, spm);
+    r.timings.initial = since(t);
+    if(init_status != OK) return finish(init_status, std::string(get_error_message(init_status)) + " (initial embedding)");
+  }
 
   t = Clock::now();
-  auto solver = choose_parameter(get_parameter(np, smsp_np::nonlinear_solver), Relaxation_Newton_solver<>());
   Solver_options& options = solver.options();
   options.tolerance = choose_parameter(get_parameter(np, smsp_np::tolerance), options.tolerance);
   options.max_sweeps = choose_parameter(get_parameter(np, internal_np::number_of_iterations), options.max_sweeps);

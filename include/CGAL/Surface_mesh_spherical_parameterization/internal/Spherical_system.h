@@ -136,6 +136,21 @@ inline void relaxation_sweep(const Spherical_system& s, Positions& x)
   }
 }
 
+// |sum_i alpha_i x_i| / sum_i alpha_i: 0 at every solution, near 1 when the embedding
+// collapses toward a point (the collapsed state is the trivial zero of the residual).
+inline double collapse_ratio(const Spherical_system& s, const Positions& x)
+{
+  Eigen::Vector3d m = Eigen::Vector3d::Zero();
+  double total = 0;
+  for(std::size_t i = 0; i < s.n; ++i)
+  {
+    const double a = alpha(s, x, i);
+    m += a * x[i];
+    total += std::abs(a);
+  }
+  return total > 0 ? m.norm() / total : 1.;
+}
+
 // Moves the alpha-weighted centroid toward the origin by a Mobius transformation of the
 // sphere, phi_c(x) = (1-|c|^2)(x-c)/|x-c|^2 - c, with c from a Newton step at c = 0.
 // Every solution has a centred alpha-weighted centroid; centring blocks the collapse.
@@ -174,15 +189,19 @@ inline Exact_predicates_inexact_constructions_kernel::Point_3 to_point(const Eig
   return Exact_predicates_inexact_constructions_kernel::Point_3(p[0], p[1], p[2]);
 }
 
+// Exact test that the face (a, b, c) is positively oriented around the origin.
+inline bool is_positive(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
+{
+  return CGAL::orientation(Exact_predicates_inexact_constructions_kernel::Point_3(CGAL::ORIGIN), to_point(a),
+                           to_point(b), to_point(c)) == CGAL::POSITIVE;
+}
+
 // Exact number of faces that are not positively oriented around the origin.
 inline std::size_t non_positive_faces(const Spherical_system& s, const Positions& x)
 {
-  typedef Exact_predicates_inexact_constructions_kernel::Point_3 P;
-  const P o(CGAL::ORIGIN);
   std::size_t bad = 0;
   for(const auto& f : s.faces)
-    if(CGAL::orientation(o, to_point(x[f[0]]), to_point(x[f[1]]), to_point(x[f[2]])) != CGAL::POSITIVE)
-      ++bad;
+    bad += !is_positive(x[f[0]], x[f[1]], x[f[2]]);
   return bad;
 }
 

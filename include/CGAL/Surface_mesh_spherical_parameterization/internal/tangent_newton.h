@@ -68,6 +68,7 @@ public:
     Vector B(m), D(m);
     Positions trial(n);
     const double merit = residual_norms(s, x).second;
+    const double collapse = collapse_ratio(s, x);
     bool factored = false;
     for(double shift : {0., 1e-4, 1e-1, 10.})
     {
@@ -89,7 +90,9 @@ public:
           trial[i] = y.normalized();
         }
         const std::pair<double, double> r = residual_norms(s, trial);
-        if(r.second < merit && (!keep_positive || non_positive_faces(s, trial) == 0))
+        // Descent toward the collapsed state (the trivial zero of the residual) is refused.
+        if(r.second < merit && (!keep_positive || non_positive_faces(s, trial) == 0)
+           && collapse_ratio(s, trial) <= (std::max)(0.5, collapse))
         {
           x.swap(trial);
           res = r.first;

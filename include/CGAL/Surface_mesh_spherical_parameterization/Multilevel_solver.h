@@ -1,0 +1,366 @@
+// Copyright (c) 2026 The Surface_mesh_spherical_parameterization authors.
+// This file is part of Surface_mesh_spherical_parameterization, a CGAL-style package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : Surface_mesh_spherical_parameterization developers
+
+#ifndef CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_MULTILEVEL_SOLVER_H
+#define CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_MULTILEVEL_SOLVER_H
+
+/// \file Multilevel_solver.h
+
+#include <CGAL/Surface_mesh_spherical_parameterization/Relaxation_Newton_solver.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/Solver_report.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/internal/Collapse_hierarchy.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/internal/Spherical_system.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/internal/Stop_condition.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/internal/tangent_newton.h>
+
+#include <CGAL/Default.h>
+#include <CGAL/Eigen_solver_traits.h>
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_spherical_parameterization {
+
+/// \ingroup PkgSphericalParameterizationSolvers
+/// \brief solves the 4n equations of Gotsman, Gu and Sheffer coarse to fine, never leaving the
+/// set of valid embeddings.
+///
+/// The mesh is simplified by rounds of half-edge collapses (an independent set of low-degree
+/// vertices per round, each collapsed into the neighbour that keeps the link condition and
+/// gets the smallest degree; the new edges inherit the weights of the removed ones) down to
+/// the tetrahedron, whose regular embedding is valid. The collapses are then undone in
+/// reverse order. Each re-inserted vertex is placed at the normalized weighted average of its
+/// ring if that keeps its faces positively oriented (exact test), otherwise beside the vertex
+/// it was collapsed into, on the bisector of the wedge its faces occupy, closer and closer
+/// until its faces are positive; then it is relaxed toward that average while its faces stay
+/// positive. Whenever the number of vertices has grown by the factor `growth()` and on the
+/// input mesh, Riemannian Newton steps on the level's equations (tangent planes, alpha
+/// eliminated, rotation gauge fixed, steps accepted only if they lower the residual and keep
+/// every face positive) bring the level close to its solution. Every level therefore starts
+/// valid and close to its solution. If Newton stalls on the input mesh before the tolerance,
+/// `Relaxation_Newton_solver` continues from the last valid iterate.
+///
+/// The initial positions in the vertex sphere map are not used.
+///
+/// \tparam SparseLinearAlgebraTraits_d a model of `SparseLinearAlgebraWithFactorTraits_d` for
+///         the symmetric indefinite Newton systems (one negative eigenvalue); `%Default` is
+///         `CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<...>>`
+///
+/// \cgalModels `SphericalNonlinearSolver`
+template <typename SparseLinearAlgebraTraits_d = CGAL::Default>
+class Multilevel_solver
+{
+public:
+#ifndef DOXYGEN_RUNNING
+  typedef typename CGAL::Default::Get<
+    SparseLinearAlgebraTraits_d,
+    CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType> > >::type
+    Linear_solver;
+#else
+  /// the sparse linear solver
+  typedef SparseLinearAlgebraTraits_d Linear_solver;
+#endif
+
+  /// `false`: the solver builds its own start, `parameterize()` skips the initializer.
+  static constexpr bool uses_initial_embedding = false;
+
+  /// creates a solver with the given limits and linear solver.
+  explicit Multilevel_solver(const Solver_options& options = Solver_options(),
+                             const Linear_solver& linear_solver = Linear_solver())
+    : m_options(options), m_linear_solver(linear_solver)
+  {}
+
+  /// the limits and tolerance, to read or change.
+  Solver_options& options() { return m_options; }
+
+  /// the factor by which the number of vertices grows between two levels solved by Newton
+  /// (default 2).
+  double& growth() { return m_growth; }
+
+  /// solves for the embedding and writes it into `spm`.
+  ///
+  /// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+  /// \tparam VertexIndexMap a model of `ReadablePropertyMap` from vertices to indices 0..n-1
+  /// \tparam EdgeWeightMap a model of `ReadablePropertyMap` from edges to positive `double`
+  /// \tparam VertexSphereMap a model of `WritablePropertyMap` from vertices to `Point_3`
+  template <typename TriangleMesh, typename VertexIndexMap, typename EdgeWeightMap, typename VertexSphereMap>
+  Solver_report solve(const TriangleMesh& tm, VertexIndexMap vim, EdgeWeightMap wm, VertexSphereMap spm)
+  {
+    typedef typename boost::property_traits<VertexSphereMap>::value_type Point;
+    internal::Positions x;
+    Solver_report r = solve_rings(internal::counterclockwise_rings(tm, vim, wm), x);
+    if(x.size() == num_vertices(tm))
+      for(auto v : vertices(tm))
+      {
+        const Eigen::Vector3d& p = x[get(vim, v)];
+        put(spm, v, Point(p[0], p[1], p[2]));
+      }
+    return r;
+  }
+
+  /// \cond SKIP_IN_MANUAL
+  Solver_report solve_rings(std::vector<internal::Collapse_hierarchy::Ring> rings, internal::Positions& x)
+  {
+    typedef internal::Collapse_hierarchy::Index Index;
+    typedef std::chrono::steady_clock Clock;
+    internal::Stop_condition stop(m_options);
+    stop.start();
+    Solver_report r;
+    const std::size_t n = rings.size();
+    internal::Collapse_hierarchy hierarchy(std::move(rings));
+    if(n < 4 || !hierarchy.simplify())
+    {
+      r.status = ERROR_INVALID_PARAMETER;  // not a sphere triangulation
+      return r;
+    }
+    x.assign(n, Eigen::Vector3d::Zero());
+    std::vector<Index> level_vertices, level_index;
+    // Level weights blend uniform weights (t = 0, on the tetrahedron) into the given ones
+    // (t = 1, on the input mesh) with the logarithm of the number of vertices: with other
+    // than uniform weights, coarse levels may have only degenerate solutions (the tetrahedron
+    // has a valid one only for weights w_ij = v_i v_j), so the hierarchy is also a homotopy.
+    double t = 0, solved_t = 0;
+    auto level_system = [&]() {
+      t = n > 4 ? (std::min)(1., std::log(double(hierarchy.number_of_vertices()) / 4.) / std::log(double(n) / 4.)) : 1.;
+      return internal::blend_weights(hierarchy.system(level_vertices, level_index), t);
+    };
+    internal::Spherical_system s = level_system();
+    // The regular tetrahedron, reflected if its faces come out negative.
+    const double c = 1. / std::sqrt(3.);
+    const Eigen::Vector3d tet[4] = {{c, c, c}, {c, -c, -c}, {-c, c, -c}, {-c, -c, c}};
+    internal::Positions xl(tet, tet + 4);
+    if(internal::non_positive_faces(s, xl) > 0)
+      for(auto& p : xl) p = -p;
+    Level_report base;
+    base.vertices = 4;
+    double res = solve_level(s, xl, m_options.tolerance, nullptr, 0, base, r, stop);
+    scatter(level_vertices, xl, x);
+    r.levels.push_back(base);
+
+    std::size_t solved = 4;
+    auto level_start = Clock::now();
+    Level_report level;
+    for(std::size_t k = hierarchy.number_of_rounds(); k-- > 0;)
+    {
+      const auto records = hierarchy.round_records(k);
+      for(std::size_t rec = records.second; rec-- > records.first;)
+      {
+        hierarchy.undo(rec);
+        level.failed_insertions += !place(hierarchy, hierarchy.removed_vertex(rec), x);
+      }
+      for(int pass = 0; pass < 2; ++pass)
+        for(std::size_t rec = records.first; rec < records.second; ++rec)
+          relax_vertex(hierarchy, hierarchy.removed_vertex(rec), x);
+      const bool finest = k == 0;
+      if(r.cancelled || (!finest && double(hierarchy.number_of_vertices()) < m_growth * double(solved)))
+        continue;
+      s = level_system();
+      gather(level_vertices, x, xl);
+      level.vertices = s.n;
+      const internal::Spherical_system raw = finest ? hierarchy.system(level_vertices, level_index) : internal::Spherical_system();
+      res = solve_level(s, xl, finest ? m_options.tolerance : m_level_tolerance, finest ? &raw : nullptr, solved_t,
+                        level, r, stop);
+      scatter(level_vertices, xl, x);
+      level.residual = res;
+      level.seconds = std::chrono::duration<double>(Clock::now() - level_start).count();
+      r.levels.push_back(level);
+      level = Level_report();
+      level_start = Clock::now();
+      solved = s.n;
+      solved_t = t;
+    }
+    r.residual = res;
+    r.min_alpha = std::numeric_limits<double>::infinity();
+    for(std::size_t i = 0; i < s.n; ++i) r.min_alpha = (std::min)(r.min_alpha, internal::alpha(s, xl, i));
+    if(r.status != ERROR_LINEAR_SOLVER)
+      r.status = res <= m_options.tolerance && !r.cancelled ? OK : ERROR_NOT_CONVERGED;
+    return r;
+  }
+  /// \endcond
+
+private:
+  typedef internal::Collapse_hierarchy::Index Index;
+
+  static void gather(const std::vector<Index>& vertices, const internal::Positions& x, internal::Positions& xl)
+  {
+    xl.resize(vertices.size());
+    for(std::size_t i = 0; i < vertices.size(); ++i) xl[i] = x[vertices[i]];
+  }
+
+  static void scatter(const std::vector<Index>& vertices, const internal::Positions& xl, internal::Positions& x)
+  {
+    for(std::size_t i = 0; i < vertices.size(); ++i) x[vertices[i]] = xl[i];
+  }
+
+  // The faces around v, with v at p, are all positive.
+  static bool star_positive(const internal::Collapse_hierarchy& h, Index v, const Eigen::Vector3d& p,
+                            const internal::Positions& x)
+  {
+    const auto& ring = h.ring(v);
+    for(std::size_t k = 0; k < ring.size(); ++k)
+      if(!internal::is_positive(p, x[ring[k].vertex], x[ring[k + 1 < ring.size() ? k + 1 : 0].vertex]))
+        return false;
+    return true;
+  }
+
+  static Eigen::Vector3d ring_average(const internal::Collapse_hierarchy& h, Index v, const internal::Positions& x)
+  {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for(const auto& e : h.ring(v)) sum += e.weight * x[e.vertex];
+    return sum.normalized();
+  }
+
+  // Places a re-inserted vertex v (ring u, p_1, ..., p_m) so that its faces are positive:
+  // at the weighted average of its ring if possible, otherwise near u on the bisector of the
+  // wedge from p_1 to p_m, which the faces of u from p_1 to p_m fill; close enough to u,
+  // that point has positive faces. Returns false if no tried point has.
+  static bool place(const internal::Collapse_hierarchy& h, Index v, internal::Positions& x)
+  {
+    const auto& ring = h.ring(v);
+    const Eigen::Vector3d average = ring_average(h, v, x);
+    if(average.allFinite() && star_positive(h, v, average, x)) { x[v] = average; return true; }
+    const Eigen::Vector3d& u = x[ring[0].vertex];
+    const Eigen::Vector3d d1 = x[ring[1].vertex] - u, dm = x[ring.back().vertex] - u;
+    const Eigen::Vector3d e1 = (d1 - d1.dot(u) * u).normalized();
+    const Eigen::Vector3d e2 = u.cross(e1);
+    double sector = std::atan2(dm.dot(e2), dm.dot(e1));
+    if(sector <= 0) sector += 2 * CGAL_PI;
+    const Eigen::Vector3d bisector = std::cos(sector / 2) * e1 + std::sin(sector / 2) * e2;
+    double step = std::numeric_limits<double>::infinity();
+    for(std::size_t k = 1; k < ring.size(); ++k) step = (std::min)(step, (x[ring[k].vertex] - u).norm());
+    step *= 0.5;
+    for(int i = 0; i < 60 && step > 0; ++i, step *= 0.5)
+    {
+      const Eigen::Vector3d p = (u + step * bisector).normalized();
+      if(star_positive(h, v, p, x)) { x[v] = p; return true; }
+    }
+    x[v] = (u + step * bisector).normalized();
+    return false;
+  }
+
+  // Moves v toward the weighted average of its ring, as far as its faces stay positive.
+  static void relax_vertex(const internal::Collapse_hierarchy& h, Index v, internal::Positions& x)
+  {
+    const Eigen::Vector3d target = ring_average(h, v, x);
+    if(!target.allFinite()) return;
+    for(double t = 1; t > 1. / 64; t *= 0.5)
+    {
+      const Eigen::Vector3d p = ((1 - t) * x[v] + t * target).normalized();
+      if(star_positive(h, v, p, x)) { x[v] = p; return; }
+    }
+  }
+
+  // Newton steps that keep every face positive, until the residual is at most `tolerance` or
+  // Newton stops descending; returns the residual.
+  // One Gauss-Seidel sweep of the damped relaxation in which a vertex moves only if its faces
+  // stay positive (the neighbours of a level system are in ring order).
+  static void guarded_sweep(const internal::Spherical_system& s, internal::Positions& x)
+  {
+    for(std::size_t i = 0; i < s.n; ++i)
+    {
+      const Eigen::Vector3d y = (0.5 * x[i] + (0.5 / s.degree[i]) * internal::neighbor_sum(s, x, i)).normalized();
+      bool positive = y.allFinite();
+      for(std::size_t k = s.offset[i]; positive && k < s.offset[i + 1]; ++k)
+        positive = internal::is_positive(y, x[s.neighbor[k]], x[s.neighbor[k + 1 < s.offset[i + 1] ? k + 1 : s.offset[i]]]);
+      if(positive) x[i] = y;
+    }
+  }
+
+  // Weight homotopy on the input mesh when its level solve failed: from the blend t0 of the
+  // last solved level to the given weights, Newton steps that keep every face positive, the
+  // step in t halved on failure and doubled on success.
+  double continuation(const internal::Spherical_system& target, double t0, internal::Positions& x, Level_report& level,
+                      Solver_report& r, internal::Stop_condition& stop)
+  {
+    internal::Positions y = x;
+    double res = newton_level(internal::blend_weights(target, t0), y, m_level_tolerance, level, r, stop);
+    if(res > m_level_tolerance) return internal::residual(target, x);
+    double t = t0, dt = (1 - t0) / 4;
+    while(t < 1 && dt > 1. / 4096 && !stop(r, res))
+    {
+      const double next = (std::min)(1., t + dt);
+      internal::Positions z = y;
+      const double tolerance = next == 1 ? m_options.tolerance : m_level_tolerance;
+      const double rz = newton_level(internal::blend_weights(target, next), z, tolerance, level, r, stop);
+      if(rz <= tolerance)
+      {
+        y.swap(z);
+        t = next;
+        dt *= 2;
+      }
+      else
+        dt *= 0.5;
+    }
+    if(t == 1) x.swap(y);
+    return internal::residual(target, x);
+  }
+
+  // Newton steps that keep every face positive, until the residual is at most `tolerance` or
+  // Newton stops descending.
+  double newton_level(const internal::Spherical_system& s, internal::Positions& x, double tolerance,
+                      Level_report& level, Solver_report& r, internal::Stop_condition& stop)
+  {
+    typedef internal::Tangent_newton<Linear_solver> Newton;
+    Newton newton(m_linear_solver);
+    double res = internal::residual(s, x);
+    while(res > tolerance && r.newton_iterations < m_options.max_newton_iterations && !stop(r, res))
+    {
+      const auto outcome = newton.step(s, x, res, true);
+      if(outcome == Newton::SOLVER_FAILED) { r.status = ERROR_LINEAR_SOLVER; break; }
+      if(outcome != Newton::STEP_TAKEN) break;
+      ++level.newton_iterations;
+      ++r.newton_iterations;
+    }
+    return res;
+  }
+
+  // Guarded relaxation sweeps (smoothing the re-inserted vertices), then Newton steps that keep
+  // every face positive; on the input mesh (`finest`, its system with the given weights), if
+  // Newton stalls, the weight homotopy from the blend `t0`; then, on the input mesh and on small
+  // levels, `Relaxation_Newton_solver`.
+  double solve_level(const internal::Spherical_system& s, internal::Positions& x, double tolerance,
+                     const internal::Spherical_system* finest, double t0, Level_report& level, Solver_report& r,
+                     internal::Stop_condition& stop)
+  {
+    for(int k = 0; k < m_sweeps; ++k) guarded_sweep(s, x);
+    level.sweeps += m_sweeps;
+    r.sweeps += m_sweeps;
+    double res = newton_level(s, x, tolerance, level, r, stop);
+    if(finest && res > tolerance && !r.cancelled) res = continuation(*finest, t0, x, level, r, stop);
+    if(res <= tolerance || r.cancelled || (!finest && s.n > m_small_level)) return res;
+    // Relaxation may end tangled or collapsed; then the level keeps its Newton iterate.
+    const internal::Positions valid = x;
+    Relaxation_Newton_solver<Linear_solver> fallback(m_options, m_linear_solver);
+    fallback.options().tolerance = tolerance;
+    fallback.options().max_seconds = m_options.max_seconds - stop.seconds();
+    const Solver_report f = fallback.solve_system(s, x);
+    level.sweeps += f.sweeps;
+    level.newton_iterations += f.newton_iterations;
+    r.sweeps += f.sweeps;
+    r.newton_iterations += f.newton_iterations;
+    r.cancelled = r.cancelled || f.cancelled;
+    if(f.status == ERROR_LINEAR_SOLVER) r.status = ERROR_LINEAR_SOLVER;
+    if(internal::non_positive_faces(s, x) == 0 && internal::collapse_ratio(s, x) <= 0.5) return f.residual;
+    x = valid;
+    return res;
+  }
+
+  Solver_options m_options;
+  Linear_solver m_linear_solver;
+  double m_growth = 2;
+  double m_level_tolerance = 1e-6;
+  std::size_t m_small_level = 5000;  // coarser levels fall back to relaxation when Newton stalls
+  int m_sweeps = 5;
+};
+
+} // namespace Surface_mesh_spherical_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_MULTILEVEL_SOLVER_H
