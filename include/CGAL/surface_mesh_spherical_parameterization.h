@@ -15,6 +15,7 @@
 #include <CGAL/Surface_mesh_spherical_parameterization/Relaxation_Newton_solver.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Solver_report.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Stereographic_initializer.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/Two_hemispheres_initializer.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/distortion.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/named_parameters.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/parameterize.h>

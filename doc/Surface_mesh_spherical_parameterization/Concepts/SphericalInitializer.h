@@ -14,6 +14,7 @@ faces helps, but is not required.
 `initializer`), so a model must be copy constructible.
 
 \cgalHasModel `CGAL::Surface_mesh_spherical_parameterization::Stereographic_initializer`
+\cgalHasModel `CGAL::Surface_mesh_spherical_parameterization::Two_hemispheres_initializer`
 
 \sa `SphericalNonlinearSolver`
 */

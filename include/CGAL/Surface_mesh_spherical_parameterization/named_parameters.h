@@ -19,6 +19,28 @@
 namespace CGAL {
 namespace Surface_mesh_spherical_parameterization {
 
+/// \ingroup PkgSphericalParameterizationMainFunction
+/// \brief what `parameterize()` computes: the nullspace method, or one of the paper's two
+/// baselines alone (the solver stage skipped), certified and measured the same way.
+enum class Method
+{
+  NULLSPACE,       ///< initial embedding, then the nonlinear solve of the 4n equations
+  STEREOGRAPHIC,   ///< `Stereographic_initializer` alone
+  TWO_HEMISPHERES  ///< `Two_hemispheres_initializer` alone
+};
+
+/// \ingroup PkgSphericalParameterizationMainFunction
+/// \brief returns the command-line name of a method ("nullspace", "stereographic", "two-hemispheres").
+inline const char* method_name(Method m)
+{
+  switch(m)
+  {
+    case Method::NULLSPACE: return "nullspace";
+    case Method::STEREOGRAPHIC: return "stereographic";
+    default: return "two-hemispheres";
+  }
+}
+
 /// \cond SKIP_IN_MANUAL
 namespace smsp_np {
 enum weight_type_t { weight_type };
@@ -28,6 +50,7 @@ enum tolerance_t { tolerance };
 enum progress_callback_t { progress_callback };
 enum nonlinear_solver_t { nonlinear_solver };
 enum initializer_t { initializer };
+enum method_t { method };
 } // namespace smsp_np
 
 #define CGAL_SMSP_NAMED_PARAMETER(NAME)                                                          \
@@ -60,6 +83,9 @@ template <typename T, typename NP> unspecified_type nonlinear_solver(const T& va
 /// \ingroup PkgSphericalParameterizationMainFunction
 /// \brief named parameter: a model of `SphericalInitializer` (default `Stereographic_initializer<>`).
 template <typename T, typename NP> unspecified_type initializer(const T& value, const NP& base);
+/// \ingroup PkgSphericalParameterizationMainFunction
+/// \brief named parameter: a <code>#Method</code> (default `Method::NULLSPACE`).
+template <typename T, typename NP> unspecified_type method(const T& value, const NP& base);
 #else
 CGAL_SMSP_NAMED_PARAMETER(weight_type)
 CGAL_SMSP_NAMED_PARAMETER(edge_weight_map)
@@ -68,6 +94,7 @@ CGAL_SMSP_NAMED_PARAMETER(tolerance)
 CGAL_SMSP_NAMED_PARAMETER(progress_callback)
 CGAL_SMSP_NAMED_PARAMETER(nonlinear_solver)
 CGAL_SMSP_NAMED_PARAMETER(initializer)
+CGAL_SMSP_NAMED_PARAMETER(method)
 #endif
 
 #undef CGAL_SMSP_NAMED_PARAMETER

@@ -11,6 +11,7 @@
 #include <CGAL/Surface_mesh_spherical_parameterization/Error_code.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Relaxation_Newton_solver.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Stereographic_initializer.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/internal/run_baseline.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/named_parameters.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/validate.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/verify.h>
@@ -106,8 +107,17 @@ struct Parameterization_result
 ///     \cgalParamType{a model of `ReadWritePropertyMap` with `%edge_descriptor` as key and `double` as value type}
 ///     \cgalParamDefault{a dynamic property map}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{method}
+///     \cgalParamDescription{the nullspace method, or a baseline alone: its map is certified and
+///       returned, the solve is skipped (`solver` then holds the residual of the 4n equations
+///       at the map), and the status is `OK` only if the certificate says bijective}
+///     \cgalParamType{<code>#Method</code>}
+///     \cgalParamDefault{`Method::NULLSPACE`}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{initializer}
-///     \cgalParamDescription{the start of the solver}
+///     \cgalParamDescription{the start of the solver; for a baseline method, the baseline's map, which
+///       must then be a `Stereographic_initializer` or a `Two_hemispheres_initializer` as the method
+///       says (else `ERROR_INVALID_PARAMETER`), for example to give a cut}
 ///     \cgalParamType{a model of `SphericalInitializer`}
 ///     \cgalParamDefault{`Stereographic_initializer<>`}
 ///   \cgalParamNEnd
@@ -182,6 +192,10 @@ Parameterization_result parameterize(TriangleMesh& tm, VertexSphereMap spm,
   }
   r.timings.weights = since(t);
   if(r.weights.status != OK) return finish(r.weights.status, r.weights.message);
+
+  const Method method = choose_parameter(get_parameter(np, smsp_np::method), Method::NULLSPACE);
+  if(method != Method::NULLSPACE)
+    return internal::run_baseline(method, get_parameter(np, smsp_np::initializer), tm, vim, vpm, wm, spm, r);
 
   t = Clock::now();
   auto init = choose_parameter(get_parameter(np, smsp_np::initializer), Stereographic_initializer<>());
