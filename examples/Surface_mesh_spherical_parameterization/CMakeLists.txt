@@ -10,3 +10,12 @@ target_link_libraries(spherical_parameterize PRIVATE Surface_mesh_spherical_para
 
 create_single_source_cgal_program("parameterize_sphere.cpp")
 target_link_libraries(parameterize_sphere PRIVATE Surface_mesh_spherical_parameterization)
+
+# The PNG renderer of the manual's figures (libpng only here, never in the headers).
+find_package(PNG)
+if(PNG_FOUND)
+  create_single_source_cgal_program("render_spheres.cpp" NO_TESTING)
+  target_link_libraries(render_spheres PRIVATE Surface_mesh_spherical_parameterization Boost::program_options PNG::PNG)
+else()
+  message("NOTICE: libpng not found (Debian: libpng-dev); render_spheres is not built.")
+endif()

@@ -122,7 +122,7 @@ int main(int argc, char** argv)
 
 int run(int argc, char** argv)
 {
-  std::string weights_name = "tutte", report_file;
+  std::string weights_name = "tutte", method_name = "nullspace", report_file;
   std::vector<std::string> files;
   bool verify_mode = false;
   po::options_description visible("spherical_parameterize [options] INPUT OUTPUT\n"
@@ -135,6 +135,8 @@ int run(int argc, char** argv)
     ("help,h", "print this help")
     ("weights,w", po::value<std::string>(&weights_name)->default_value("tutte"),
      "edge weights: tutte | cotangent | inverse-length | authalic")
+    ("method,m", po::value<std::string>(&method_name)->default_value("nullspace"),
+     "nullspace | stereographic | two-hemispheres (a baseline of the paper alone, no solve)")
     ("report,r", po::value<std::string>(&report_file), "write a JSON report: status, timings, iterations, "
      "residual, certificate, distortion")
     ("verify", po::bool_switch(&verify_mode), "certify SPHERE as an embedding of MESH (made by any program)")
@@ -164,12 +166,17 @@ int run(int argc, char** argv)
   else if(weights_name == "inverse-length") weights = SMSP::Weight_type::INVERSE_LENGTH;
   else if(weights_name == "authalic") weights = SMSP::Weight_type::AUTHALIC;
   else return fail("unknown weights '" + weights_name + "' (tutte, cotangent, inverse-length, authalic)");
+  SMSP::Method method;
+  if(method_name == "nullspace") method = SMSP::Method::NULLSPACE;
+  else if(method_name == "stereographic") method = SMSP::Method::STEREOGRAPHIC;
+  else if(method_name == "two-hemispheres") method = SMSP::Method::TWO_HEMISPHERES;
+  else return fail("unknown method '" + method_name + "' (nullspace, stereographic, two-hemispheres)");
 
   const auto start = std::chrono::steady_clock::now();
   Mesh mesh;
   const SMSP::Validation_report v = SMSP::IO::read_triangle_mesh(files[0], mesh, vm.count("triangulate") > 0);
   const double read_seconds = seconds_since(start);
-  json report = {{"input", files[0]}, {"output", files[1]}, {"weights", weights_name}};
+  json report = {{"input", files[0]}, {"output", files[1]}, {"weights", weights_name}, {"method", method_name}};
   if(!v.is_valid())
   {
     report["status"] = "error";
@@ -192,7 +199,7 @@ int run(int argc, char** argv)
                                                      : std::numeric_limits<double>::infinity();
   const SMSP::Parameterization_result r = SMSP::parameterize(
     mesh, spm,
-    SMSP::weight_type(weights, SMSP::edge_weight_map(wm, SMSP::progress_callback(progress)))
+    SMSP::weight_type(weights, SMSP::edge_weight_map(wm, SMSP::progress_callback(progress, SMSP::method(method))))
       .maximum_running_time(max_seconds));
 
   const auto d0 = std::chrono::steady_clock::now();
@@ -210,7 +217,7 @@ int run(int argc, char** argv)
   const double write_seconds = seconds_since(w0);
 
   std::cout << files[0] << ": " << num_vertices(mesh) << " vertices, " << num_faces(mesh) << " faces, weights "
-            << weights_name << " (" << r.weights.replaced << " raised to the floor)" << std::endl;
+            << weights_name << " (" << r.weights.replaced << " raised to the floor), method " << method_name << std::endl;
   std::cout << "solver: " << r.solver.sweeps << " relaxation sweeps, " << r.solver.newton_iterations
             << " Newton steps, residual " << r.solver.residual << ", min alpha " << r.solver.min_alpha << std::endl;
   print_certificate(r.certificate);

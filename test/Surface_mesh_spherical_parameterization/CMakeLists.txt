@@ -44,6 +44,12 @@ tool_test(verify_own_output 0 "certificate: bijective" "--verify;${data}/dragkno
 set_tests_properties(tool_verify_own_output PROPERTIES DEPENDS tool_dragknob_tutte)
 tool_test(verify_wrong_connectivity 1 "not the connectivity" "--verify;${data}/dragknob.off;${data}/spot.off")
 tool_test(verify_not_bijective 1 "not bijective: 582 negative faces" "--verify;${data}/spot.off;${data}/spot.off")
+tool_test(dragknob_stereographic 0 "method stereographic.*certificate: bijective" "--method;stereographic;${data}/dragknob.off;${out}/dragknob_stereo.off;--report;${out}/dragknob_stereo.json")
+tool_test(spot_two_hemispheres 0 "method two-hemispheres.*solver: 0 relaxation sweeps, 0 Newton.*certificate: bijective" "--method;two-hemispheres;${data}/spot.off;${out}/spot_hemispheres.off")
+add_test(NAME tool_report_names_method COMMAND ${CMAKE_COMMAND} -E cat ${out}/dragknob_stereo.json)
+set_tests_properties(tool_report_names_method PROPERTIES DEPENDS tool_dragknob_stereographic
+                     PASS_REGULAR_EXPRESSION "\"method\": \"stereographic\"")
+tool_test(bad_method 1 "unknown method 'foo'" "--method;foo;${data}/dragknob.off;${out}/x.off")
 tool_test(bad_weights 1 "unknown weights" "--weights;foo;${data}/dragknob.off;${out}/x.off")
 tool_test(missing_file 1 "cannot open the file" "${data}/does_not_exist.off;${out}/x.off")
 tool_test(empty_file 1 "the file is empty" "${data}/bad_empty.off;${out}/x.off")
@@ -64,9 +70,27 @@ if(NOT SMSP_SANITIZE)
   set_tests_properties(tool_out_of_memory PROPERTIES PASS_REGULAR_EXPRESSION "out of memory: the mesh is too large")
 endif()
 
+# The renderer writes a PNG of the expected size (3 panels of 64 pixels; then 2 of 50).
+if(TARGET render_spheres)
+  add_test(NAME render_spheres_png
+           COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:render_spheres> -DPNG=${out}/render_test.png
+                   -DWIDTH=192 -DHEIGHT=64
+                   "-DARGS=--methods|tutte,two-hemispheres|--panel-size|64|-o|${out}/render_test.png|${data}/dragknob.off"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_png.cmake)
+  add_test(NAME render_spheres_area_png
+           COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:render_spheres> -DPNG=${out}/render_area_test.png
+                   -DWIDTH=100 -DHEIGHT=50
+                   "-DARGS=--methods|stereographic|--color|area|--panel-size|50|-o|${out}/render_area_test.png|${data}/dragknob.off"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_png.cmake)
+  set_tests_properties(render_spheres_png render_spheres_area_png PROPERTIES LABELS Surface_mesh_spherical_parameterization_Tests)
+endif()
+
 # The benchmark runs (its tables are produced by hand, in Release, outside ctest).
 add_test(NAME benchmark_smoke COMMAND benchmark_sphere --weights tutte,authalic ${data}/dragknob.off)
 set_tests_properties(benchmark_smoke PROPERTIES PASS_REGULAR_EXPRESSION "dragknob.off \\| 161 \\| authalic .*certified")
+add_test(NAME benchmark_distortion_smoke COMMAND benchmark_distortion --max-seconds 30 ${data}/dragknob.off)
+set_tests_properties(benchmark_distortion_smoke PROPERTIES
+                     PASS_REGULAR_EXPRESSION "dragknob.off \\| 161 \\| two-hemispheres \\| [0-9.]+ / [0-9.]+ \\|.* \\| 0 \\| bijective")
 
 # The manual builds with zero doxygen warnings.
 find_package(Doxygen QUIET)
