@@ -5,10 +5,14 @@
 #include "test_support.h"
 
 #include <CGAL/surface_mesh_spherical_parameterization.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/generators.h>
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 #include <vector>
 
@@ -180,6 +184,24 @@ int main()
     const SMSP::Parameterization_result wrong = SMSP::parameterize(
       m, spm, SMSP::method(SMSP::Method::STEREOGRAPHIC, SMSP::initializer(SMSP::Two_hemispheres_initializer<>())));
     SMSP_CHECK(wrong.status == SMSP::ERROR_INVALID_PARAMETER, "mismatched initializer: " << wrong.message);
+  }
+
+  // Both baselines through the BGL interface of Polyhedron_3, and on an inward-oriented mesh
+  // (the construction follows the face orientation, not the geometry).
+  {
+    Mesh m;
+    SMSP::IO::read_triangle_mesh("data/dragknob.off", m);
+    CGAL::Polygon_mesh_processing::reverse_face_orientations(m);
+    typedef CGAL::Polyhedron_3<K> Polyhedron;
+    Polyhedron poly;
+    CGAL::copy_face_graph(m, poly);
+    for(SMSP::Method method : {SMSP::Method::STEREOGRAPHIC, SMSP::Method::TWO_HEMISPHERES})
+    {
+      std::map<Polyhedron::Vertex_handle, Point_3> sphere;
+      const SMSP::Parameterization_result r =
+        SMSP::parameterize(poly, boost::make_assoc_property_map(sphere), SMSP::method(method));
+      SMSP_CHECK(r.is_valid(), "inward Polyhedron_3, " << SMSP::method_name(method) << ": " << r.message);
+    }
   }
 
   // The two-hemisphere map is a valid start of the nullspace solver.

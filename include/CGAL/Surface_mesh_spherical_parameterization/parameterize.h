@@ -52,7 +52,7 @@ struct Stage_timings
 /// \brief everything `parameterize()` did and found.
 struct Parameterization_result
 {
-  Error_code status = OK;        ///< `OK` only if the solver converged *and* the certificate says bijective
+  Error_code status = OK;        ///< `OK` only if the solver converged *and* the certificate says bijective (a baseline `method`: if the certificate says so)
   std::string message;           ///< one line explaining the status
   Validation_report validation;  ///< the input check
   Weights_report weights;        ///< the weights used
