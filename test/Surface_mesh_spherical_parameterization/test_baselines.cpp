@@ -7,6 +7,7 @@
 #include <CGAL/surface_mesh_spherical_parameterization.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polyhedron_3.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/generators.h>
 
@@ -110,6 +111,12 @@ int main()
     const SMSP::Parameterization_result r = SMSP::parameterize(m, spm, SMSP::method(SMSP::Method::TWO_HEMISPHERES));
     SMSP_CHECK(r.status == SMSP::ERROR_INVALID_PARAMETER && r.message.find("two-hemispheres") != std::string::npos,
                "parameterize reports it: " << r.message);
+
+    // Used on its own, on a mesh with a boundary: an error, not a crash.
+    CGAL::Euler::remove_face(halfedge(*faces(m).begin(), m), m);
+    const SMSP::Error_code open = two.initialize(m, get(CGAL::vertex_index, m), m.points(), unit_weights(m), spm);
+    SMSP_CHECK(open == SMSP::ERROR_INVALID_PARAMETER && two.message().find("not a closed") != std::string::npos,
+               "open mesh rejected: " << two.message());
   }
 
   // Automatic two-hemisphere cut on the bundled meshes: the documented embedding, halves of

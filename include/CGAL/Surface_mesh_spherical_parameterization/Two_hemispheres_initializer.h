@@ -107,7 +107,7 @@ public:
   /// \tparam VertexPointMap a model of `ReadablePropertyMap` from vertices to points
   /// \tparam EdgeWeightMap a model of `ReadablePropertyMap` from edges to positive `double`
   /// \tparam VertexSphereMap a model of `WritablePropertyMap` from vertices to `Point_3`
-  /// \return `OK`; `ERROR_INVALID_PARAMETER` if the cut is not valid (an index out of range,
+  /// \return `OK`; `ERROR_INVALID_PARAMETER` if the mesh has a boundary, if the cut is not valid (an index out of range,
   /// not a single chordless cycle, a side without a vertex off the cut) or no valid automatic
   /// cut was found (for example on a tetrahedron), with the reason in `message()`; or
   /// `ERROR_LINEAR_SOLVER`. `spm` is written only on success.
@@ -121,6 +121,8 @@ public:
     m_message.clear();
     const internal::Spherical_system s = internal::make_spherical_system(tm, vim, wm);
     const internal::Face_adjacency adjacency(s);
+    if(!adjacency.closed || s.faces.empty())
+      return fail("the mesh is not a closed triangle mesh (see validate_triangle_mesh())");
     internal::Positions pos(s.n);
     for(auto v : vertices(tm))
     {

@@ -31,6 +31,7 @@ struct Face_adjacency
   std::vector<std::array<std::size_t, 3>> adjacent;
   std::unordered_map<std::uint64_t, std::size_t> left;  // directed edge a -> b: the face that contains it
   std::size_t n = 0;
+  bool closed = true;  // every directed edge has its opposite (false: the mesh has a boundary)
 
   explicit Face_adjacency(const Spherical_system& s) : adjacent(s.faces.size()), n(s.n)
   {
@@ -38,7 +39,12 @@ struct Face_adjacency
     for(std::size_t f = 0; f < s.faces.size(); ++f)
       for(int k = 0; k < 3; ++k) left[key(s.faces[f][k], s.faces[f][(k + 1) % 3])] = f;
     for(std::size_t f = 0; f < s.faces.size(); ++f)
-      for(int k = 0; k < 3; ++k) adjacent[f][k] = left.at(key(s.faces[f][(k + 1) % 3], s.faces[f][k]));
+      for(int k = 0; k < 3; ++k)
+      {
+        const auto it = left.find(key(s.faces[f][(k + 1) % 3], s.faces[f][k]));
+        closed = closed && it != left.end();
+        adjacent[f][k] = it != left.end() ? it->second : f;
+      }
   }
   std::uint64_t key(std::size_t a, std::size_t b) const { return std::uint64_t(a) * n + b; }
   std::size_t face_left_of(std::size_t a, std::size_t b) const { return left.at(key(a, b)); }
