@@ -12,6 +12,7 @@
 #include <CGAL/Surface_mesh_spherical_parameterization/Multilevel_solver.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Relaxation_Newton_solver.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Stereographic_initializer.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/internal/run_baseline.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/named_parameters.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/validate.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/verify.h>
@@ -59,7 +60,7 @@ struct Stage_timings
 /// \brief everything `parameterize()` did and found.
 struct Parameterization_result
 {
-  Error_code status = OK;        ///< `OK` only if the solver converged *and* the certificate says bijective
+  Error_code status = OK;        ///< `OK` only if the solver converged *and* the certificate says bijective (a baseline `method`: if the certificate says so)
   std::string message;           ///< one line explaining the status
   Validation_report validation;  ///< the input check
   Weights_report weights;        ///< the weights used
@@ -114,8 +115,18 @@ struct Parameterization_result
 ///     \cgalParamType{a model of `ReadWritePropertyMap` with `%edge_descriptor` as key and `double` as value type}
 ///     \cgalParamDefault{a dynamic property map}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{method}
+///     \cgalParamDescription{the nullspace method, or a baseline alone: its map is certified and
+///       returned, the solve is skipped (`solver` then holds the residual of the 4n equations
+///       at the map), and the status is `OK` only if the certificate says bijective}
+///     \cgalParamType{<code>#Method</code>}
+///     \cgalParamDefault{`Method::NULLSPACE`}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{initializer}
-///     \cgalParamDescription{the start of the solver, used only by solvers that use an initial embedding (not by `Multilevel_solver`)}
+///     \cgalParamDescription{the start of the solver (not used by `Multilevel_solver`, which builds its
+///       own); for a baseline method, the baseline's map, which must then be a `Stereographic_initializer`
+///       or a `Two_hemispheres_initializer` as the method says (else `ERROR_INVALID_PARAMETER`), for
+///       example to give a cut}
 ///     \cgalParamType{a model of `SphericalInitializer`}
 ///     \cgalParamDefault{`Stereographic_initializer<>`}
 ///   \cgalParamNEnd
@@ -190,6 +201,10 @@ Parameterization_result parameterize(TriangleMesh& tm, VertexSphereMap spm,
   }
   r.timings.weights = since(t);
   if(r.weights.status != OK) return finish(r.weights.status, r.weights.message);
+
+  const Method method = choose_parameter(get_parameter(np, smsp_np::method), Method::NULLSPACE);
+  if(method != Method::NULLSPACE)
+    return internal::run_baseline(method, get_parameter(np, smsp_np::initializer), tm, vim, vpm, wm, spm, r);
 
   auto solver = choose_parameter(get_parameter(np, smsp_np::nonlinear_solver), Relaxation_Newton_solver<>());
   if constexpr(internal::uses_initial_embedding<decltype(solver)>::value)
