@@ -20,7 +20,12 @@ A solver decides convergence from the residual only. A small residual does not m
 embedding (solutions with inverted faces and collapsed regions exist); validity is decided
 afterwards by `certify_spherical_embedding()`.
 
+A model may have a static member `uses_initial_embedding` convertible to `bool`; if it is `false`,
+the solver builds its own start, ignores the input positions in `spm`, and `parameterize()`
+skips the initializer. Without that member, the solver is given an initial embedding.
+
 \cgalHasModel `CGAL::Surface_mesh_spherical_parameterization::Relaxation_Newton_solver`
+\cgalHasModel `CGAL::Surface_mesh_spherical_parameterization::Multilevel_solver`
 
 \sa `SphericalInitializer`
 \sa `SphericalEdgeWeights`
@@ -54,7 +59,8 @@ public:
   \param tm a closed, connected, manifold genus-0 triangle mesh
   \param vim the vertex indices
   \param wm positive symmetric edge weights, one per edge
-  \param spm on input, the start positions (finite and nonzero); on output, the last iterate
+  \param spm on input, the start positions (finite and nonzero), unless `uses_initial_embedding`
+         is `false`; on output, the last iterate
 
   \return a report whose status is `OK` if the residual reached `options().tolerance`,
           `ERROR_NOT_CONVERGED` otherwise (`Solver_report::cancelled` tells whether the time

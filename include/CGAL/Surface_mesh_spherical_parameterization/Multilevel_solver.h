@@ -43,9 +43,13 @@ namespace Surface_mesh_spherical_parameterization {
 /// positive. Whenever the number of vertices has grown by the factor `growth()` and on the
 /// input mesh, Riemannian Newton steps on the level's equations (tangent planes, alpha
 /// eliminated, rotation gauge fixed, steps accepted only if they lower the residual and keep
-/// every face positive) bring the level close to its solution. Every level therefore starts
-/// valid and close to its solution. If Newton stalls on the input mesh before the tolerance,
-/// `Relaxation_Newton_solver` continues from the last valid iterate.
+/// every face positive) bring the level close to its solution, so every level starts valid.
+/// Level weights blend uniform weights into the inherited ones with the logarithm of the
+/// level size (uniform on the tetrahedron, the given weights on the input mesh): coarse levels
+/// with non-uniform weights may have only degenerate solutions. If Newton stalls, a weight
+/// homotopy (on the input mesh) and then `Relaxation_Newton_solver` (on the input mesh and on
+/// levels of at most 5,000 vertices) continue; a relaxation result is kept only if every face
+/// is positive and the map has not collapsed.
 ///
 /// The initial positions in the vertex sphere map are not used.
 ///
