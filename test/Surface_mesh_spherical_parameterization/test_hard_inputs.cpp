@@ -58,14 +58,38 @@ int main()
       cone.add_face(n, ring[j], ring[(j + 1) % k]);
       cone.add_face(s, ring[(j + 1) % k], ring[j]);
     }
-    // Known limit: relaxation along the 1200-cycle is slow and Newton stalls at a residual of
-    // about 2e-3 (the iterate stays bijective). What must hold: bounded work, an honest status.
+    // Known limit of Relaxation_Newton_solver: relaxation along the 1200-cycle is slow and Newton
+    // stalls at a residual of about 2e-3 (the iterate stays bijective). What must hold: bounded
+    // work, an honest status.
     auto spm = cone.add_property_map<V, Point_3>("v:smsp_sphere").first;
     const SMSP::Parameterization_result r =
       SMSP::parameterize(cone, spm, CGAL::parameters::number_of_iterations(20000));
     std::cout << "double cone, valence 1200: " << r.message << std::endl;
     SMSP_CHECK(r.is_valid() || r.status == SMSP::ERROR_NOT_CONVERGED, "double cone: converged or says it did not");
     SMSP_CHECK(r.solver.sweeps <= 20020 && r.certificate.faces == 2400, "double cone: bounded, certificate computed");
+    // Coarse to fine, the valence-1200 vertices are built up level by level: certified.
+    for(SMSP::Weight_type w : {SMSP::Weight_type::TUTTE, SMSP::Weight_type::COTANGENT, SMSP::Weight_type::AUTHALIC})
+    {
+      const SMSP::Parameterization_result m =
+        SMSP::parameterize(cone, spm, SMSP::weight_type(w, SMSP::nonlinear_solver(SMSP::Multilevel_solver<>())));
+      std::cout << "double cone, valence 1200, multilevel (" << SMSP::weight_type_name(w) << "): " << m.message << std::endl;
+      SMSP_CHECK(m.is_valid(), "double cone: certified by the multilevel solver");
+    }
+  }
+
+  // The multilevel solver on the smallest input (no collapse at all) and on dragknob.
+  {
+    Mesh t = tet;
+    auto spm = t.add_property_map<V, Point_3>("v:smsp_sphere").first;
+    const SMSP::Parameterization_result r =
+      SMSP::parameterize(t, spm, SMSP::nonlinear_solver(SMSP::Multilevel_solver<>()));
+    SMSP_CHECK(r.is_valid() && r.solver.levels.size() == 1, "tetrahedron, multilevel: " << r.message);
+    Mesh k;
+    SMSP::IO::read_triangle_mesh("data/dragknob.off", k);
+    auto kpm = k.add_property_map<V, Point_3>("v:smsp_sphere").first;
+    const SMSP::Parameterization_result q =
+      SMSP::parameterize(k, kpm, SMSP::nonlinear_solver(SMSP::Multilevel_solver<>()));
+    SMSP_CHECK(q.is_valid() && q.solver.levels.back().vertices == 161, "dragknob, multilevel: " << q.message);
   }
 
   Mesh knob;

@@ -80,13 +80,9 @@ int main()
   test_hierarchy("data/dragknob.off");
   test_hierarchy("data/spot.off");
 
-  // Under the sanitizers (about ten times slower) the two smallest meshes stand for the four.
-  const bool sanitizer_run = std::getenv("SMSP_SANITIZER_RUN") != nullptr;
-  if(sanitizer_run) std::cout << "SMSP_SANITIZER_RUN: dragknob and spot only, no shared meshes" << std::endl;
   for(const char* name : {"dragknob", "spot", "triceratops", "fandisk"})
     for(SMSP::Weight_type w : required)
     {
-      if(sanitizer_run && (std::string(name) == "triceratops" || std::string(name) == "fandisk")) continue;
       const SMSP::Parameterization_result r = run(std::string("data/") + name + ".off", w);
       SMSP_CHECK(r.is_valid(), name << " " << SMSP::weight_type_name(w) << ": " << r.message);
       SMSP_CHECK(r.solver.min_alpha > 0, name << ": all alpha_i > 0");
@@ -147,7 +143,7 @@ int main()
                "multilevel spot: levels from the tetrahedron to the mesh");
   }
 
-  const std::string shared = sanitizer_run ? std::string() : shared_meshes();
+  const std::string shared = shared_meshes();
   if(shared.empty())
     std::cout << "SKIPPED: ../shared/meshes not found; knight and hand not run" << std::endl;
   else
