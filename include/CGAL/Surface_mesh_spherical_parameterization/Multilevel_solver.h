@@ -168,8 +168,7 @@ public:
       s = level_system();
       gather(level_vertices, x, xl);
       level.vertices = s.n;
-      const internal::Spherical_system raw = finest ? hierarchy.system(level_vertices, level_index) : internal::Spherical_system();
-      res = solve_level(s, xl, finest ? m_options.tolerance : m_level_tolerance, finest ? &raw : nullptr, solved_t,
+      res = solve_level(s, xl, finest ? m_options.tolerance : m_level_tolerance, finest ? &s : nullptr, solved_t,
                         level, r, stop);
       scatter(level_vertices, xl, x);
       level.residual = res;
@@ -179,6 +178,13 @@ public:
       level_start = Clock::now();
       solved = s.n;
       solved_t = t;
+    }
+    if(s.n != n)
+    {
+      // Stopped before the input mesh: report on the output map, all vertices placed.
+      s = level_system();
+      gather(level_vertices, x, xl);
+      res = internal::residual(s, xl);
     }
     r.residual = res;
     r.min_alpha = std::numeric_limits<double>::infinity();
