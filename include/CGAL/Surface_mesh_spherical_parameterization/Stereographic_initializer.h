@@ -10,6 +10,7 @@
 
 #include <CGAL/Surface_mesh_spherical_parameterization/Error_code.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/Spherical_system.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/internal/planar_tutte.h>
 
 #include <CGAL/Default.h>
 #include <CGAL/Eigen_solver_traits.h>
@@ -71,8 +72,6 @@ public:
                         EdgeWeightMap wm, VertexSphereMap spm)
   {
     typedef typename boost::property_traits<VertexSphereMap>::value_type Point;
-    typedef typename Linear_solver::Matrix Matrix;
-    typedef typename Linear_solver::Vector Vector;
     const internal::Spherical_system s = internal::make_spherical_system(tm, vim, wm);
 
     std::size_t cut = 0;
@@ -87,51 +86,21 @@ public:
     }
 
     // Planar Tutte map: boundary = the cut face on the unit circle, counter-clockwise.
-    std::vector<long> unknown(s.n, -1);
+    std::vector<char> fixed(s.n, 0);
     std::vector<Eigen::Vector2d> uv(s.n, Eigen::Vector2d::Zero());
     for(int k = 0; k < 3; ++k)
     {
       const double angle = 3.14159265358979323846 * (0.5 + 2. * k / 3.);
       uv[s.faces[cut][k]] = Eigen::Vector2d(std::cos(angle), std::sin(angle));
-      unknown[s.faces[cut][k]] = -2;
+      fixed[s.faces[cut][k]] = 1;
     }
-    long m = 0;
-    for(std::size_t i = 0; i < s.n; ++i) if(unknown[i] == -1) unknown[i] = m++;
-    if(m > 0)
-    {
-      Matrix A(static_cast<int>(m));  // the (rows, columns) constructor of CGAL 5.5.1 reads an uninitialized flag
-      Vector bu(m), bv(m), xu(m), xv(m);
-      for(std::size_t i = 0; i < s.n; ++i)
-      {
-        if(unknown[i] < 0) continue;
-        bu[unknown[i]] = 0;
-        bv[unknown[i]] = 0;
-        A.set_coef(unknown[i], unknown[i], s.degree[i], true);
-        for(std::size_t k = s.offset[i]; k < s.offset[i + 1]; ++k)
-        {
-          const std::size_t j = s.neighbor[k];
-          if(unknown[j] >= 0)
-            A.set_coef(unknown[i], unknown[j], -s.weight[k], true);
-          else
-          {
-            bu[unknown[i]] += s.weight[k] * uv[j][0];
-            bv[unknown[i]] += s.weight[k] * uv[j][1];
-          }
-        }
-      }
-      double d = 1;
-      if(!m_linear_solver.factor(A, d) || !m_linear_solver.linear_solver(bu, xu)
-         || !m_linear_solver.linear_solver(bv, xv))
-        return ERROR_LINEAR_SOLVER;
-      for(std::size_t i = 0; i < s.n; ++i)
-        if(unknown[i] >= 0) uv[i] = Eigen::Vector2d(xu[unknown[i]], xv[unknown[i]]) / d;
-    }
+    if(!internal::planar_tutte(s, fixed, uv, m_linear_solver)) return ERROR_LINEAR_SOLVER;
 
     // Scale so that the median interior vertex lands on the equator, and the cut face (on the
     // unit circle) strictly in the northern hemisphere.
     std::vector<double> radius;
     for(std::size_t i = 0; i < s.n; ++i)
-      if(unknown[i] >= 0) radius.push_back(uv[i].norm());
+      if(!fixed[i]) radius.push_back(uv[i].norm());
     double scale = 2;
     if(!radius.empty())
     {

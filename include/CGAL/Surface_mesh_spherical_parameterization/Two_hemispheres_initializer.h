@@ -10,6 +10,7 @@
 
 #include <CGAL/Surface_mesh_spherical_parameterization/Error_code.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/Spherical_system.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/internal/planar_tutte.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/two_hemispheres_cut.h>
 
 #include <CGAL/Default.h>
@@ -148,7 +149,8 @@ public:
 
     std::vector<Eigen::Vector2d> uv(s.n, Eigen::Vector2d::Zero());
     arc_length_circle(cut.loop, pos, uv);
-    if(!tutte(s, on_cut, uv)) return ERROR_LINEAR_SOLVER;
+    // Both disks at once: the off-cut vertices of the two sides share no edge.
+    if(!internal::planar_tutte(s, on_cut, uv, m_linear_solver)) return ERROR_LINEAR_SOLVER;
 
     for(auto v : vertices(tm))
     {
@@ -184,42 +186,6 @@ private:
       const double t = length[k] > 0 ? two_pi * length[i] / length[k] : two_pi * double(i) / double(k);
       uv[loop[i]] = Eigen::Vector2d(std::cos(t), std::sin(t));
     }
-  }
-
-  // Tutte map of both disks at once: the off-cut vertices of the two sides share no edge.
-  bool tutte(const internal::Spherical_system& s, const std::vector<char>& on_cut, std::vector<Eigen::Vector2d>& uv)
-  {
-    typedef typename Linear_solver::Matrix Matrix;
-    typedef typename Linear_solver::Vector Vector;
-    std::vector<long> unknown(s.n, -1);
-    long m = 0;
-    for(std::size_t i = 0; i < s.n; ++i) if(!on_cut[i]) unknown[i] = m++;
-    Matrix A(static_cast<int>(m));  // the (rows, columns) constructor of CGAL 5.5.1 reads an uninitialized flag
-    Vector bu(m), bv(m), xu(m), xv(m);
-    for(std::size_t i = 0; i < s.n; ++i)
-    {
-      if(unknown[i] < 0) continue;
-      bu[unknown[i]] = 0;
-      bv[unknown[i]] = 0;
-      A.set_coef(unknown[i], unknown[i], s.degree[i], true);
-      for(std::size_t k = s.offset[i]; k < s.offset[i + 1]; ++k)
-      {
-        const std::size_t j = s.neighbor[k];
-        if(unknown[j] >= 0)
-          A.set_coef(unknown[i], unknown[j], -s.weight[k], true);
-        else
-        {
-          bu[unknown[i]] += s.weight[k] * uv[j][0];
-          bv[unknown[i]] += s.weight[k] * uv[j][1];
-        }
-      }
-    }
-    double d = 1;
-    if(!m_linear_solver.factor(A, d) || !m_linear_solver.linear_solver(bu, xu) || !m_linear_solver.linear_solver(bv, xv))
-      return false;
-    for(std::size_t i = 0; i < s.n; ++i)
-      if(unknown[i] >= 0) uv[i] = Eigen::Vector2d(xu[unknown[i]], xv[unknown[i]]) / d;
-    return true;
   }
 
   std::vector<std::size_t> m_cut;
