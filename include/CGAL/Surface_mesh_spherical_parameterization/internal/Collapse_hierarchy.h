@@ -41,7 +41,6 @@ public:
 
   std::size_t number_of_vertices() const { return m_active_count; }
   std::size_t number_of_rounds() const { return m_round_end.size(); }
-  bool is_active(Index v) const { return m_active[v] != 0; }
   const Ring& ring(Index v) const { return m_rings[v]; }
 
   // Collapses rounds of independent vertices until the tetrahedron is left; returns false if
