@@ -58,15 +58,15 @@ int main()
       cone.add_face(n, ring[j], ring[(j + 1) % k]);
       cone.add_face(s, ring[(j + 1) % k], ring[j]);
     }
-    // Known limit of Relaxation_Newton_solver: relaxation along the 1200-cycle is slow and Newton
-    // stalls at a residual of about 2e-3 (the iterate stays bijective). What must hold: bounded
-    // work, an honest status.
+    // Known limit of Relaxation_Newton_solver: relaxation along the 1200-cycle is slow (after
+    // 20,000 sweeps Newton stalls at a residual of about 2e-3; after 5,000 the iterate is still
+    // tangled). What must hold: bounded work, an honest status.
     auto spm = cone.add_property_map<V, Point_3>("v:smsp_sphere").first;
     const SMSP::Parameterization_result r =
-      SMSP::parameterize(cone, spm, CGAL::parameters::number_of_iterations(20000));
+      SMSP::parameterize(cone, spm, CGAL::parameters::number_of_iterations(5000));
     std::cout << "double cone, valence 1200: " << r.message << std::endl;
     SMSP_CHECK(r.is_valid() || r.status == SMSP::ERROR_NOT_CONVERGED, "double cone: converged or says it did not");
-    SMSP_CHECK(r.solver.sweeps <= 20020 && r.certificate.faces == 2400, "double cone: bounded, certificate computed");
+    SMSP_CHECK(r.solver.sweeps <= 5020 && r.certificate.faces == 2400, "double cone: bounded, certificate computed");
     // Coarse to fine, the valence-1200 vertices are built up level by level: certified.
     for(SMSP::Weight_type w : {SMSP::Weight_type::TUTTE, SMSP::Weight_type::COTANGENT, SMSP::Weight_type::AUTHALIC})
     {

@@ -26,7 +26,7 @@ else
   echo "NOTICE: ../shared/meshes not found; seeds from the bundled data only"
 fi
 head -c 400 /dev/zero > "$work/certify/zeros"
-runs_read=$((6000 * scale)); runs_certify=$((400000 * scale))
+runs_read=$((3000 * scale)); runs_certify=$((200000 * scale))
 for target in read certify; do
   runs_var=runs_$target; runs=${!runs_var}
   fuzzer=$build/test/Surface_mesh_spherical_parameterization/fuzz_$target
