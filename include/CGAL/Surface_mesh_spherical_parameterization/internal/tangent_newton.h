@@ -34,8 +34,7 @@ public:
   enum Outcome { STEP_TAKEN, NO_DESCENT, SOLVER_FAILED };
 
   // One Newton step with backtracking: accepted only if the sum of squared residuals decreases
-  // and, when
-  // `keep_positive`, no face becomes non-positive (exact test).
+  // and, when `keep_positive`, no face becomes non-positive (exact test).
   Outcome step(const Spherical_system& s, Positions& x, double& res, bool keep_positive)
   {
     const std::size_t n = s.n;
@@ -57,20 +56,26 @@ public:
       t1[i] = (i == b ? x[a].cross(x[i]) : x[i].cross(axis)).normalized();
       t2[i] = x[i].cross(t1[i]).normalized();
     }
-    // Unknown numbering: vertex a has none, vertex b only its t2 component.
-    std::vector<long> id1(n, -1), id2(n, -1);
-    long m = 0;
-    for(std::size_t i = 0; i < n; ++i)
-    {
-      if(i == a) continue;
-      if(i != b) id1[i] = m++;
-      id2[i] = m++;
-    }
     // Levenberg-Marquardt: if the plain Newton step (shift 0) fails to factor or to descend
     // within a few halvings, the same system is solved again with a growing shift * d_i I_2
     // on the diagonal, which shortens the step and turns it toward the gradient.
-    Vector B(m), D(m);
+    // Active set: a face nearly flat at the start can turn over for every step length and so
+    // block every step. When positivity is kept, the vertices of the faces that turned over
+    // even for the shortest step of one shift are frozen (their unknowns and equations
+    // dropped) for the next shifts, so that the rest of the mesh still moves.
+    std::vector<long> id1(n), id2(n);
+    std::vector<char> frozen(n, 0);
+    Vector B(1), D(1);
     Positions trial(n);
+    auto make_trial = [&](double t) {
+      for(std::size_t i = 0; i < n; ++i)
+      {
+        Eigen::Vector3d y = x[i];
+        if(id1[i] >= 0) y += t * D[id1[i]] * t1[i];
+        if(id2[i] >= 0) y += t * D[id2[i]] * t2[i];
+        trial[i] = y.normalized();
+      }
+    };
     const double merit = residual_norms(s, x).second;
     const double collapse = collapse_ratio(s, x);
     bool factored = false;
@@ -82,6 +87,18 @@ public:
     }
     for(double shift : shifts)
     {
+      // Unknown numbering: vertex a and frozen vertices have none, vertex b only its t2 component.
+      long m = 0;
+      for(std::size_t i = 0; i < n; ++i)
+      {
+        id1[i] = id2[i] = -1;
+        if(i == a || frozen[i]) continue;
+        if(i != b) id1[i] = m++;
+        id2[i] = m++;
+      }
+      if(m == 0) break;  // every vertex frozen
+      B.resize(m);
+      D.resize(m);
       Matrix A(static_cast<int>(m));  // the (rows, columns) constructor of CGAL 5.5.1 reads an uninitialized flag
       assemble(s, x, t1, t2, id1, id2, shift, A, B);
       double det = 1;
@@ -90,15 +107,10 @@ public:
         solved = std::isfinite(D[k]);
       if(!solved) continue;
       factored = true;
-      for(double t = 1; t > (shift == 0 ? 1e-4 : 0.1); t *= 0.5)
+      const double t_min = shift == 0 ? 1e-4 : 0.1;
+      for(double t = 1; t > t_min; t *= 0.5)
       {
-        for(std::size_t i = 0; i < n; ++i)
-        {
-          Eigen::Vector3d y = x[i];
-          if(id1[i] >= 0) y += t * D[id1[i]] * t1[i];
-          if(id2[i] >= 0) y += t * D[id2[i]] * t2[i];
-          trial[i] = y.normalized();
-        }
+        make_trial(t);
         const std::pair<double, double> r = residual_norms(s, trial);
         // Descent toward the collapsed state (the trivial zero of the residual) is refused.
         if(r.second < merit && (!keep_positive || non_positive_faces(s, trial) == 0)
@@ -110,6 +122,11 @@ public:
           return STEP_TAKEN;
         }
       }
+      if(!keep_positive) continue;
+      make_trial(t_min);
+      for(const auto& f : s.faces)
+        if(!is_positive(trial[f[0]], trial[f[1]], trial[f[2]]) && is_positive(x[f[0]], x[f[1]], x[f[2]]))
+          for(std::size_t v : f) frozen[v] = 1;
     }
     if(!factored) return SOLVER_FAILED;
     return NO_DESCENT;
