@@ -329,7 +329,7 @@ private:
     double res = internal::residual(s, x);
     while(res > tolerance && r.newton_iterations < m_options.max_newton_iterations && !stop(r, res))
     {
-      const auto outcome = newton.step(s, x, res, true);
+      const auto outcome = newton.step(s, x, res, true, [&] { return stop(r, res); });
       if(outcome == Newton::SOLVER_FAILED) { r.status = ERROR_LINEAR_SOLVER; break; }
       if(outcome != Newton::STEP_TAKEN) break;
       ++level.newton_iterations;

@@ -173,7 +173,7 @@ private:
     while(r.newton_iterations < m_options.max_newton_iterations && res > 1e-2 * m_options.tolerance
           && !must_stop(r, res))
     {
-      const auto outcome = step.step(s, x, res, keep_positive);
+      const auto outcome = step.step(s, x, res, keep_positive, [&] { return must_stop(r, res); });
       if(outcome == Newton::SOLVER_FAILED) return res <= m_options.tolerance;
       if(outcome != Newton::STEP_TAKEN) break;
       ++r.newton_iterations;

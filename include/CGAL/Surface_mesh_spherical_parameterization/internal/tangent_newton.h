@@ -34,8 +34,11 @@ public:
   enum Outcome { STEP_TAKEN, NO_DESCENT, SOLVER_FAILED };
 
   // One Newton step with backtracking: accepted only if the sum of squared residuals decreases
-  // and, when `keep_positive`, no face becomes non-positive (exact test).
-  Outcome step(const Spherical_system& s, Positions& x, double& res, bool keep_positive)
+  // and, when `keep_positive`, no face becomes non-positive (exact test). `must_stop()` (the
+  // time limit and the progress callback) is asked before each shift but the first: on large
+  // meshes one shift costs seconds.
+  template <typename MustStop>
+  Outcome step(const Spherical_system& s, Positions& x, double& res, bool keep_positive, MustStop must_stop)
   {
     const std::size_t n = s.n;
     std::vector<Eigen::Vector3d> t1(n), t2(n);
@@ -87,6 +90,7 @@ public:
     }
     for(double shift : shifts)
     {
+      if(shift != shifts.front() && must_stop()) break;
       // Unknown numbering: vertex a and frozen vertices have none, vertex b only its t2 component.
       long m = 0;
       for(std::size_t i = 0; i < n; ++i)
