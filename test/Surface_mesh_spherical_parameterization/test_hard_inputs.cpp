@@ -87,9 +87,16 @@ int main()
     Mesh k;
     SMSP::IO::read_triangle_mesh("data/dragknob.off", k);
     auto kpm = k.add_property_map<V, Point_3>("v:smsp_sphere").first;
-    const SMSP::Parameterization_result q =
-      SMSP::parameterize(k, kpm, SMSP::nonlinear_solver(SMSP::Multilevel_solver<>()));
-    SMSP_CHECK(q.is_valid() && q.solver.levels.back().vertices == 161, "dragknob, multilevel: " << q.message);
+    // With inverse-length weights, a face nearly flat after re-insertion turned over for every
+    // Newton step length until the Newton steps froze its vertices (residual 0.13 before).
+    for(SMSP::Weight_type w : {SMSP::Weight_type::TUTTE, SMSP::Weight_type::INVERSE_LENGTH,
+                               SMSP::Weight_type::AUTHALIC, SMSP::Weight_type::COTANGENT})
+    {
+      const SMSP::Parameterization_result q =
+        SMSP::parameterize(k, kpm, SMSP::weight_type(w, SMSP::nonlinear_solver(SMSP::Multilevel_solver<>())));
+      SMSP_CHECK(q.is_valid() && q.solver.levels.back().vertices == 161,
+                 "dragknob, multilevel (" << SMSP::weight_type_name(w) << "): " << q.message);
+    }
   }
 
   Mesh knob;
