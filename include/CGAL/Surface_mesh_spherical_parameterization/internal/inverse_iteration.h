@@ -20,9 +20,9 @@ namespace internal {
 // error along the other solutions y of L y = lambda diag(alpha) y shrinks by 1/lambda per
 // iteration, and the collapse directions (lambda = 0) are removed by the centring. Every
 // vertex moves at once (relaxation moves one ring at a time). One factorization of L (made
-// definite by pinning vertex 0) serves all iterations; an iteration is accepted only if it lowers the sum of squared
-// residuals and keeps every face positive (exact test); `stop()` returning true ends them.
-// Returns the iterations accepted.
+// definite by pinning vertex 0) serves all iterations; an iteration is accepted only if it
+// lowers the sum of squared residuals and keeps every face positive (exact test); `stop()`
+// returning true ends them. Returns the iterations accepted.
 template <typename LinearSolverTraits, typename Stop>
 std::size_t laplacian_inverse_iterations(const Spherical_system& s, Positions& x, std::size_t max_iterations,
                                          LinearSolverTraits solver, Stop stop)

@@ -27,10 +27,6 @@ class Tangent_newton
 public:
   explicit Tangent_newton(const LinearSolverTraits& solver) : m_solver(solver) {}
 
-  // A step starts from the Levenberg-Marquardt shift of the last step taken (divided by ten if
-  // that step was whole), not from 0: where plain Newton steps keep failing, this saves their
-  // factorizations.
-
   enum Outcome { STEP_TAKEN, NO_DESCENT, SOLVER_FAILED };
 
   // One Newton step with backtracking: accepted only if the sum of squared residuals decreases
@@ -169,7 +165,10 @@ private:
   }
 
   LinearSolverTraits m_solver;
-  double m_shift = 0;  // the shift of the last step taken
+  // A step starts from the Levenberg-Marquardt shift of the last step taken (divided by ten if
+  // that step was whole), not from 0: where plain Newton steps keep failing, this saves their
+  // factorizations.
+  double m_shift = 0;
 };
 
 } // namespace internal
