@@ -75,8 +75,45 @@ static void test_hierarchy(const std::string& file)
   std::cout << file << ": " << h.number_of_rounds() << " rounds down to the tetrahedron, restored" << std::endl;
 }
 
+// The Newton step of the whole system lowers every equation to first order, also the three
+// the gauge leaves out: the merit (sum of squared residuals) falls with slope -2 merit.
+// Checked by central differences at a configuration far from a solution.
+static void test_whole_system_step(const std::string& file)
+{
+  Mesh m;
+  SMSP_CHECK(SMSP::IO::read_triangle_mesh(file, m).is_valid(), file << ": read");
+  auto wm = m.add_property_map<Mesh::Edge_index, double>("e:w", 1.).first;
+  const SMSP::internal::Spherical_system s = SMSP::internal::make_spherical_system(m, get(CGAL::vertex_index, m), wm);
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for(auto v : vertices(m)) centroid += Eigen::Vector3d(m.point(v).x(), m.point(v).y(), m.point(v).z()) / double(s.n);
+  SMSP::internal::Positions x;
+  for(auto v : vertices(m))
+    x.push_back((Eigen::Vector3d(m.point(v).x(), m.point(v).y(), m.point(v).z()) - centroid).normalized());
+  SMSP::internal::Tangent_newton<SMSP::Multilevel_solver<>::Linear_solver> newton{
+    SMSP::Multilevel_solver<>::Linear_solver()};
+  const double merit = SMSP::internal::residual_norms(s, x).second;
+  for(bool whole : {false, true})
+  {
+    SMSP::internal::Positions d, plus(x), minus(x);
+    SMSP_CHECK(newton.direction(s, x, whole, d), file << ": Newton direction solved");
+    const double h = 1e-6;
+    for(std::size_t i = 0; i < s.n && d.size() == s.n; ++i)
+    {
+      plus[i] = (x[i] + h * d[i]).normalized();
+      minus[i] = (x[i] - h * d[i]).normalized();
+    }
+    const double slope = (SMSP::internal::residual_norms(s, plus).second - SMSP::internal::residual_norms(s, minus).second) / (2 * h);
+    std::cout << file << (whole ? " whole-system" : " pinned") << " step: merit " << merit << ", slope " << slope
+              << " (-2 merit = " << -2 * merit << ")" << std::endl;
+    if(whole) SMSP_CHECK(std::abs(slope + 2 * merit) <= 1e-4 * merit, file << ": whole-system step, slope -2 merit");
+  }
+}
+
 int main()
 {
+  test_whole_system_step("data/dragknob.off");
+  test_whole_system_step("data/spot.off");
+
   test_hierarchy("data/dragknob.off");
   test_hierarchy("data/spot.off");
 

@@ -8,6 +8,8 @@
 
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/Spherical_system.h>
 
+#include <Eigen/LU>
+
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -37,24 +39,9 @@ public:
   Outcome step(const Spherical_system& s, Positions& x, double& res, bool keep_positive, MustStop must_stop)
   {
     const std::size_t n = s.n;
-    std::vector<Eigen::Vector3d> t1(n), t2(n);
+    std::vector<Eigen::Vector3d> t1, t2;
     const std::size_t a = 0;
-    std::size_t b = 1;
-    double best = -1;
-    for(std::size_t i = 1; i < n; ++i)
-    {
-      const double c = x[a].cross(x[i]).squaredNorm();
-      if(c > best) { best = c; b = i; }
-    }
-    for(std::size_t i = 0; i < n; ++i)
-    {
-      Eigen::Vector3d axis = Eigen::Vector3d::Zero();
-      int k;
-      x[i].cwiseAbs().minCoeff(&k);
-      axis[k] = 1;
-      t1[i] = (i == b ? x[a].cross(x[i]) : x[i].cross(axis)).normalized();
-      t2[i] = x[i].cross(t1[i]).normalized();
-    }
+    const std::size_t b = tangent_bases(x, a, t1, t2);
     // Levenberg-Marquardt: if the plain Newton step (shift 0) fails to factor or to descend
     // within a few halvings, the same system is solved again with a growing shift * d_i I_2
     // on the diagonal, which shortens the step and turns it toward the gradient.
@@ -76,6 +63,11 @@ public:
       }
     };
     const double merit = residual_norms(s, x).second;
+    // Where the equations left out by the gauge hold most of the merit, the pinned step
+    // cannot lower it (see correct_gauge()): the step of the whole system is taken instead.
+    const Eigen::Vector3d rb = tangent_residual(s, x, b);
+    const double gauge_part = tangent_residual(s, x, a).squaredNorm() + CGAL::square(rb.dot(x[a].cross(x[b]).normalized()));
+    const bool whole_system = gauge_part > 0.5 * merit;
     const double collapse = collapse_ratio(s, x);
     bool factored = false;
     std::vector<double> shifts = {0., 1e-4, 1e-1, 10.};
@@ -87,15 +79,7 @@ public:
     for(double shift : shifts)
     {
       if(shift != shifts.front() && must_stop()) break;
-      // Unknown numbering: vertex a and frozen vertices have none, vertex b only its t2 component.
-      long m = 0;
-      for(std::size_t i = 0; i < n; ++i)
-      {
-        id1[i] = id2[i] = -1;
-        if(i == a || frozen[i]) continue;
-        if(i != b) id1[i] = m++;
-        id2[i] = m++;
-      }
+      const long m = number_unknowns(a, b, frozen, id1, id2);
       if(m == 0) break;  // every vertex frozen
       B.resize(m);
       D.resize(m);
@@ -105,6 +89,7 @@ public:
       bool solved = m_solver.factor(A, det) && m_solver.linear_solver(B, D) && det == 1;
       for(long k = 0; solved && k < m; ++k)
         solved = std::isfinite(D[k]);
+      if(solved && whole_system) solved = correct_gauge(s, x, t1, t2, id1, id2, a, b, shift, D);
       if(!solved) continue;
       factored = true;
       const double t_min = shift == 0 ? 1e-4 : 0.1;
@@ -132,9 +117,77 @@ public:
     return NO_DESCENT;
   }
 
+  // The plain Newton step at x (shift 0, no vertex frozen) as tangent vectors `d`: the
+  // pinned step, or with `whole_system` the step of all the equations. For tests.
+  bool direction(const Spherical_system& s, const Positions& x, bool whole_system, Positions& d)
+  {
+    std::vector<Eigen::Vector3d> t1, t2;
+    const std::size_t a = 0;
+    const std::size_t b = tangent_bases(x, a, t1, t2);
+    std::vector<long> id1(s.n), id2(s.n);
+    const long m = number_unknowns(a, b, std::vector<char>(s.n, 0), id1, id2);
+    Vector B(m), D(m);
+    Matrix A(static_cast<int>(m));
+    assemble(s, x, t1, t2, id1, id2, 0., A, B);
+    double det = 1;
+    if(!m_solver.factor(A, det) || !m_solver.linear_solver(B, D) || det != 1) return false;
+    if(whole_system && !correct_gauge(s, x, t1, t2, id1, id2, a, b, 0., D)) return false;
+    d.assign(s.n, Eigen::Vector3d::Zero());
+    for(std::size_t i = 0; i < s.n; ++i)
+    {
+      if(id1[i] >= 0) d[i] += D[id1[i]] * t1[i];
+      if(id2[i] >= 0) d[i] += D[id2[i]] * t2[i];
+    }
+    return true;
+  }
+
 private:
   typedef typename LinearSolverTraits::Matrix Matrix;
   typedef typename LinearSolverTraits::Vector Vector;
+
+  // Orthonormal tangent bases at every vertex; returns the gauge vertex b, the one farthest
+  // from the axis through x_a, whose t1 is along x_a x x_b (the rotation about x_a moves b
+  // along it).
+  static std::size_t tangent_bases(const Positions& x, std::size_t a, std::vector<Eigen::Vector3d>& t1,
+                                   std::vector<Eigen::Vector3d>& t2)
+  {
+    const std::size_t n = x.size();
+    std::size_t b = a == 0 ? 1 : 0;
+    double best = -1;
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      const double c = x[a].cross(x[i]).squaredNorm();
+      if(i != a && c > best) { best = c; b = i; }
+    }
+    t1.resize(n);
+    t2.resize(n);
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      Eigen::Vector3d axis = Eigen::Vector3d::Zero();
+      int k;
+      x[i].cwiseAbs().minCoeff(&k);
+      axis[k] = 1;
+      t1[i] = (i == b ? x[a].cross(x[i]) : x[i].cross(axis)).normalized();
+      t2[i] = x[i].cross(t1[i]).normalized();
+    }
+    return b;
+  }
+
+  // Unknown numbering: vertex a and frozen vertices have none, vertex b only its t2
+  // component. Returns the number of unknowns.
+  static long number_unknowns(std::size_t a, std::size_t b, const std::vector<char>& frozen, std::vector<long>& id1,
+                              std::vector<long>& id2)
+  {
+    long m = 0;
+    for(std::size_t i = 0; i < frozen.size(); ++i)
+    {
+      id1[i] = id2[i] = -1;
+      if(i == a || frozen[i]) continue;
+      if(i != b) id1[i] = m++;
+      id2[i] = m++;
+    }
+    return m;
+  }
 
   // Hessian blocks and right-hand side -g in the tangent bases; `shift` scales a d_i I_2 term.
   static void assemble(const Spherical_system& s, const Positions& x, const std::vector<Eigen::Vector3d>& t1,
@@ -162,6 +215,100 @@ private:
         }
       }
     }
+  }
+
+  typedef std::vector<Eigen::Vector2d> Tangents;
+
+  // The residual of vertex i, (L x)_i projected on the tangent plane (up to sign).
+  static Eigen::Vector3d tangent_residual(const Spherical_system& s, const Positions& x, std::size_t i)
+  {
+    const Eigen::Vector3d u = neighbor_sum(s, x, i);
+    return u - x[i].dot(u) * x[i];
+  }
+
+  // The system matrix times V (V in the tangent bases of all vertices), on every row, also
+  // the rows the gauge and the frozen vertices leave out.
+  static Tangents apply(const Spherical_system& s, const Positions& x, const std::vector<Eigen::Vector3d>& t1,
+                        const std::vector<Eigen::Vector3d>& t2, double shift, const Tangents& V)
+  {
+    Tangents W(s.n);
+    for(std::size_t i = 0; i < s.n; ++i)
+    {
+      Eigen::Vector3d v = Eigen::Vector3d::Zero();
+      for(std::size_t k = s.offset[i]; k < s.offset[i + 1]; ++k)
+      {
+        const std::size_t j = s.neighbor[k];
+        v += s.weight[k] * (V[j][0] * t1[j] + V[j][1] * t2[j]);
+      }
+      const double diag = x[i].dot(neighbor_sum(s, x, i)) + shift * s.degree[i];
+      W[i] = diag * V[i] - Eigen::Vector2d(t1[i].dot(v), t2[i].dot(v));
+    }
+    return W;
+  }
+
+  // The gauge leaves out the equations of a and the t1 equation of b. By the identity
+  // sum_i x_i x (L x)_i = 0 they follow from the others at a solution, but elsewhere they
+  // take up the torque of all the other residuals, and the pinned step does not lower them
+  // to first order: on igea's level of 12,185 vertices they held 99% of the merit and every
+  // step was refused. The step of the whole system (all 2n equations, the three rotations
+  // as extra unknowns) is found from the pinned factorization with three more solves (a
+  // bordered system), and its rotation part, which moves no face, is dropped.
+  bool correct_gauge(const Spherical_system& s, const Positions& x, const std::vector<Eigen::Vector3d>& t1,
+                     const std::vector<Eigen::Vector3d>& t2, const std::vector<long>& id1,
+                     const std::vector<long>& id2, std::size_t a, std::size_t b, double shift, Vector& D)
+  {
+    const std::size_t n = s.n;
+    const long m = static_cast<long>(D.size());
+    auto unpack = [&](const Vector& K) {
+      Tangents V(n, Eigen::Vector2d::Zero());
+      for(std::size_t i = 0; i < n; ++i)
+      {
+        if(id1[i] >= 0) V[i][0] = K[id1[i]];
+        if(id2[i] >= 0) V[i][1] = K[id2[i]];
+      }
+      return V;
+    };
+    const std::pair<std::size_t, int> left_out[3] = {{a, 0}, {a, 1}, {b, 0}};
+    // Step D - sum_k c_k Z_k on the unknowns, plus the rotations c_k R_k everywhere, where
+    // A Z_k = (A R_k) on the rows kept; c solves the three rows left out.
+    const Tangents AD = apply(s, x, t1, t2, shift, unpack(D));
+    Eigen::Matrix3d S;
+    Eigen::Vector3d r;
+    std::vector<Vector> Z(3, Vector(m));
+    for(int k = 0; k < 3; ++k)
+    {
+      Tangents R(n);
+      for(std::size_t i = 0; i < n; ++i)
+      {
+        const Eigen::Vector3d v = Eigen::Vector3d::Unit(k).cross(x[i]);
+        R[i] = Eigen::Vector2d(t1[i].dot(v), t2[i].dot(v));
+      }
+      const Tangents AR = apply(s, x, t1, t2, shift, R);
+      Vector Y(m);
+      for(std::size_t i = 0; i < n; ++i)
+      {
+        if(id1[i] >= 0) Y[id1[i]] = AR[i][0];
+        if(id2[i] >= 0) Y[id2[i]] = AR[i][1];
+      }
+      if(!m_solver.linear_solver(Y, Z[k])) return false;
+      const Tangents AZ = apply(s, x, t1, t2, shift, unpack(Z[k]));
+      for(int q = 0; q < 3; ++q)
+      {
+        const std::size_t i = left_out[q].first;
+        const int p = left_out[q].second;
+        S(q, k) = AR[i][p] - AZ[i][p];
+      }
+    }
+    for(int q = 0; q < 3; ++q)
+    {
+      const std::size_t i = left_out[q].first;
+      const int p = left_out[q].second;
+      r[q] = (p == 0 ? t1[i] : t2[i]).dot(neighbor_sum(s, x, i)) - AD[i][p];
+    }
+    const Eigen::Vector3d c = S.fullPivLu().solve(r);
+    if(!c.allFinite()) return true;  // keep the pinned step
+    for(long k = 0; k < m; ++k) D[k] -= c[0] * Z[0][k] + c[1] * Z[1][k] + c[2] * Z[2][k];
+    return true;
   }
 
   LinearSolverTraits m_solver;
