@@ -22,7 +22,8 @@ namespace internal {
 // 2 tangent unknowns per vertex, Hessian blocks (d_i - alpha_i) I_2 on the diagonal and
 // -w_ij T_i^T T_j off it. Rotations are a 3-dimensional null space; the gauge fixes vertex a
 // and the component of vertex b along the rotation about x_a, and drops the matching three
-// equations, which the identity sum_i x_i x (L x)_i = 0 makes redundant.
+// equations, which the identity sum_i x_i x (L x)_i = 0 makes redundant at a solution (away
+// from one, see correct_gauge()).
 template <typename LinearSolverTraits>
 class Tangent_newton
 {
