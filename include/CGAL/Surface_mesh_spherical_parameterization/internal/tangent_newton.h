@@ -133,12 +133,9 @@ public:
     double det = 1;
     if(!m_solver.factor(A, det) || !m_solver.linear_solver(B, D) || det != 1) return false;
     if(whole_system && !correct_gauge(s, x, t1, t2, id1, id2, a, b, 0., D)) return false;
-    d.assign(s.n, Eigen::Vector3d::Zero());
-    for(std::size_t i = 0; i < s.n; ++i)
-    {
-      if(id1[i] >= 0) d[i] += D[id1[i]] * t1[i];
-      if(id2[i] >= 0) d[i] += D[id2[i]] * t2[i];
-    }
+    const Tangents V = unpack(D, id1, id2);
+    d.resize(s.n);
+    for(std::size_t i = 0; i < s.n; ++i) d[i] = V[i][0] * t1[i] + V[i][1] * t2[i];
     return true;
   }
 
@@ -227,10 +224,22 @@ private:
     return u - x[i].dot(u) * x[i];
   }
 
-  // The system matrix times V (V in the tangent bases of all vertices), on every row, also
-  // the rows the gauge and the frozen vertices leave out.
-  static Tangents apply(const Spherical_system& s, const Positions& x, const std::vector<Eigen::Vector3d>& t1,
-                        const std::vector<Eigen::Vector3d>& t2, double shift, const Tangents& V)
+  // The unknowns K in the tangent bases of all vertices (0 where a vertex has no unknown).
+  static Tangents unpack(const Vector& K, const std::vector<long>& id1, const std::vector<long>& id2)
+  {
+    Tangents V(id1.size(), Eigen::Vector2d::Zero());
+    for(std::size_t i = 0; i < id1.size(); ++i)
+    {
+      if(id1[i] >= 0) V[i][0] = K[id1[i]];
+      if(id2[i] >= 0) V[i][1] = K[id2[i]];
+    }
+    return V;
+  }
+
+  // The system matrix (diagonal `diag`) times V (V in the tangent bases of all vertices), on
+  // every row, also the rows the gauge and the frozen vertices leave out.
+  static Tangents apply(const Spherical_system& s, const std::vector<Eigen::Vector3d>& t1,
+                        const std::vector<Eigen::Vector3d>& t2, const std::vector<double>& diag, const Tangents& V)
   {
     Tangents W(s.n);
     for(std::size_t i = 0; i < s.n; ++i)
@@ -241,8 +250,7 @@ private:
         const std::size_t j = s.neighbor[k];
         v += s.weight[k] * (V[j][0] * t1[j] + V[j][1] * t2[j]);
       }
-      const double diag = x[i].dot(neighbor_sum(s, x, i)) + shift * s.degree[i];
-      W[i] = diag * V[i] - Eigen::Vector2d(t1[i].dot(v), t2[i].dot(v));
+      W[i] = diag[i] * V[i] - Eigen::Vector2d(t1[i].dot(v), t2[i].dot(v));
     }
     return W;
   }
@@ -260,19 +268,12 @@ private:
   {
     const std::size_t n = s.n;
     const long m = static_cast<long>(D.size());
-    auto unpack = [&](const Vector& K) {
-      Tangents V(n, Eigen::Vector2d::Zero());
-      for(std::size_t i = 0; i < n; ++i)
-      {
-        if(id1[i] >= 0) V[i][0] = K[id1[i]];
-        if(id2[i] >= 0) V[i][1] = K[id2[i]];
-      }
-      return V;
-    };
+    std::vector<double> diag(n);
+    for(std::size_t i = 0; i < n; ++i) diag[i] = x[i].dot(neighbor_sum(s, x, i)) + shift * s.degree[i];
     const std::pair<std::size_t, int> left_out[3] = {{a, 0}, {a, 1}, {b, 0}};
     // Step D - sum_k c_k Z_k on the unknowns, plus the rotations c_k R_k everywhere, where
     // A Z_k = (A R_k) on the rows kept; c solves the three rows left out.
-    const Tangents AD = apply(s, x, t1, t2, shift, unpack(D));
+    const Tangents AD = apply(s, t1, t2, diag, unpack(D, id1, id2));
     Eigen::Matrix3d S;
     Eigen::Vector3d r;
     std::vector<Vector> Z(3, Vector(m));
@@ -284,7 +285,7 @@ private:
         const Eigen::Vector3d v = Eigen::Vector3d::Unit(k).cross(x[i]);
         R[i] = Eigen::Vector2d(t1[i].dot(v), t2[i].dot(v));
       }
-      const Tangents AR = apply(s, x, t1, t2, shift, R);
+      const Tangents AR = apply(s, t1, t2, diag, R);
       Vector Y(m);
       for(std::size_t i = 0; i < n; ++i)
       {
@@ -292,7 +293,7 @@ private:
         if(id2[i] >= 0) Y[id2[i]] = AR[i][1];
       }
       if(!m_solver.linear_solver(Y, Z[k])) return false;
-      const Tangents AZ = apply(s, x, t1, t2, shift, unpack(Z[k]));
+      const Tangents AZ = apply(s, t1, t2, diag, unpack(Z[k], id1, id2));
       for(int q = 0; q < 3; ++q)
       {
         const std::size_t i = left_out[q].first;
