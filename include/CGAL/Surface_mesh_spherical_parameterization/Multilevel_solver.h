@@ -46,12 +46,16 @@ namespace Surface_mesh_spherical_parameterization {
 /// and then Riemannian Newton steps on the level's equations (tangent planes, alpha
 /// eliminated, rotation gauge fixed, steps accepted only if they lower the residual and keep
 /// every face positive) bring the level close to its solution, so every level starts valid.
+/// The part of a Newton step that is a Mobius boost of the sphere is taken as that exact
+/// conformal map, at first at most 0.3 long; if such steps stop short of the level's
+/// tolerance, the level is solved again from the same start with plain steps, and the lower
+/// residual is kept.
 /// Level weights blend uniform weights into the inherited ones with the logarithm of the
 /// level size (uniform on the tetrahedron, the given weights on the input mesh): coarse levels
 /// with non-uniform weights may have only degenerate solutions. If Newton stalls, a weight
 /// homotopy (on the input mesh) and then `Relaxation_Newton_solver` (on the input mesh and on
 /// levels of at most 5,000 vertices) continue; a relaxation result is kept only if every face
-/// is positive and the map has not collapsed.
+/// is positive, the map has not collapsed and the residual is lower.
 ///
 /// The initial positions in the vertex sphere map are not used.
 ///
@@ -320,12 +324,29 @@ private:
   }
 
   // Newton steps that keep every face positive, until the residual is at most `tolerance` or
-  // Newton stops descending.
+  // Newton stops descending: first with Mobius steps; if they stop short, again from the same
+  // start with plain steps, keeping the lower residual. Neither kind converges on every level
+  // that the other does (see the manual).
   double newton_level(const internal::Spherical_system& s, internal::Positions& x, double tolerance,
                       Level_report& level, Solver_report& r, internal::Stop_condition& stop)
   {
+    internal::Positions plain = x;
+    double res = newton_steps(s, x, tolerance, true, level, r, stop);
+    if(res <= tolerance || r.cancelled || r.status == ERROR_LINEAR_SOLVER) return res;
+    const double plain_res = newton_steps(s, plain, tolerance, false, level, r, stop);
+    if(plain_res < res)
+    {
+      x.swap(plain);
+      res = plain_res;
+    }
+    return res;
+  }
+
+  double newton_steps(const internal::Spherical_system& s, internal::Positions& x, double tolerance, bool mobius_steps,
+                      Level_report& level, Solver_report& r, internal::Stop_condition& stop)
+  {
     typedef internal::Tangent_newton<Linear_solver> Newton;
-    Newton newton(m_linear_solver);
+    Newton newton(m_linear_solver, mobius_steps);
     double res = internal::residual(s, x);
     while(res > tolerance && r.newton_iterations < m_options.max_newton_iterations && !stop(r, res))
     {
@@ -361,7 +382,8 @@ private:
     double res = newton_level(s, x, tolerance, level, r, stop);
     if(finest && res > tolerance && !r.cancelled) res = continuation(*finest, t0, x, level, r, stop);
     if(res <= tolerance || r.cancelled || (!finest && s.n > m_small_level)) return res;
-    // Relaxation may end tangled or collapsed; then the level keeps its Newton iterate.
+    // Relaxation may end tangled, collapsed or farther from the solution; then the level keeps
+    // its Newton iterate.
     const internal::Positions valid = x;
     Relaxation_Newton_solver<Linear_solver> fallback(m_options, m_linear_solver);
     fallback.options().tolerance = tolerance;
@@ -373,7 +395,8 @@ private:
     r.newton_iterations += f.newton_iterations;
     r.cancelled = r.cancelled || f.cancelled;
     if(f.status == ERROR_LINEAR_SOLVER) r.status = ERROR_LINEAR_SOLVER;
-    if(internal::non_positive_faces(s, x) == 0 && internal::collapse_ratio(s, x) <= 0.5) return f.residual;
+    if(f.residual < res && internal::non_positive_faces(s, x) == 0 && internal::collapse_ratio(s, x) <= 0.5)
+      return f.residual;
     x = valid;
     return res;
   }

@@ -8,6 +8,7 @@
 
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/Spherical_system.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 
 #include <cmath>
@@ -28,7 +29,11 @@ template <typename LinearSolverTraits>
 class Tangent_newton
 {
 public:
-  explicit Tangent_newton(const LinearSolverTraits& solver) : m_solver(solver) {}
+  // With `mobius_steps`, the part of each step that is a Mobius boost is taken exactly and
+  // at most `boost_cap()` long (see split_boost()).
+  explicit Tangent_newton(const LinearSolverTraits& solver, bool mobius_steps = false)
+    : m_solver(solver), m_mobius_steps(mobius_steps)
+  {}
 
   enum Outcome { STEP_TAKEN, NO_DESCENT, SOLVER_FAILED };
 
@@ -54,7 +59,14 @@ public:
     std::vector<char> frozen(n, 0);
     Vector B(1), D(1);
     Positions trial(n);
+    Eigen::Vector3d boost = Eigen::Vector3d::Zero();
+    std::vector<Eigen::Vector3d> rest;
     auto make_trial = [&](double t) {
+      if(m_mobius_steps)
+      {
+        boost_trial(x, boost, rest, t, trial);
+        return;
+      }
       for(std::size_t i = 0; i < n; ++i)
       {
         Eigen::Vector3d y = x[i];
@@ -94,8 +106,14 @@ public:
       if(!solved) continue;
       factored = true;
       const double t_min = shift == 0 ? 1e-4 : 0.1;
+      Eigen::Vector3d full_boost = Eigen::Vector3d::Zero();
+      if(m_mobius_steps) full_boost = split_boost(x, t1, t2, id1, id2, D, rest);
+      // The boost capped first; if no step length is accepted, the whole boost.
+      const bool capped = full_boost.norm() > boost_cap();
+      for(int attempt = 0; attempt < (capped ? 2 : 1); ++attempt)
       for(double t = 1; t > t_min; t *= 0.5)
       {
+        boost = attempt == 0 && capped ? Eigen::Vector3d(full_boost * (boost_cap() / full_boost.norm())) : full_boost;
         make_trial(t);
         const std::pair<double, double> r = residual_norms(s, trial);
         // Descent toward the collapsed state (the trivial zero of the residual) is refused.
@@ -109,6 +127,7 @@ public:
         }
       }
       if(!keep_positive) continue;
+      if(capped) boost = full_boost * (boost_cap() / full_boost.norm());
       make_trial(t_min);
       for(const auto& f : s.faces)
         if(!is_positive(trial[f[0]], trial[f[1]], trial[f[2]]) && is_positive(x[f[0]], x[f[1]], x[f[2]]))
@@ -139,9 +158,81 @@ public:
     return true;
   }
 
+  // The largest boost (its rapidity) of a first trial of a Mobius step.
+  static double boost_cap() { return 0.3; }
+
 private:
   typedef typename LinearSolverTraits::Matrix Matrix;
   typedef typename LinearSolverTraits::Vector Vector;
+
+  // Splits the step D (in the tangent bases) into a Mobius boost, the field c - (c . x_i) x_i,
+  // and the rest, by least squares together with a rotation w x x_i, which is a pure gauge and
+  // dropped. Returns c. Why: away from a solution, the Newton step is often almost entirely
+  // such a boost, many radians long (on armadillo's level of 1,557 vertices, 90% of a step
+  // whose median length was 7.6); the linearized boost x_i + c - (c . x_i) x_i folds the sphere
+  // once |c| > 1, where the boost itself keeps every small face positive.
+  static Eigen::Vector3d split_boost(const Positions& x, const std::vector<Eigen::Vector3d>& t1,
+                                     const std::vector<Eigen::Vector3d>& t2, const std::vector<long>& id1,
+                                     const std::vector<long>& id2, const Vector& D, std::vector<Eigen::Vector3d>& rest)
+  {
+    typedef Eigen::Matrix<double, 6, 1> Vector6;
+    Eigen::Matrix<double, 6, 6> G = Eigen::Matrix<double, 6, 6>::Zero();
+    Vector6 h = Vector6::Zero();
+    std::vector<Eigen::Matrix<double, 3, 6> > fields(x.size());
+    rest.resize(x.size());
+    for(std::size_t i = 0; i < x.size(); ++i)
+    {
+      Eigen::Vector3d d = Eigen::Vector3d::Zero();
+      if(id1[i] >= 0) d += D[id1[i]] * t1[i];
+      if(id2[i] >= 0) d += D[id2[i]] * t2[i];
+      rest[i] = d;
+      for(int k = 0; k < 3; ++k)
+      {
+        const Eigen::Vector3d e = Eigen::Vector3d::Unit(k);
+        fields[i].col(k) = e - e.dot(x[i]) * x[i];
+        fields[i].col(k + 3) = e.cross(x[i]);
+      }
+      G += fields[i].transpose() * fields[i];
+      h += fields[i].transpose() * d;
+    }
+    const Vector6 c = G.ldlt().solve(h);
+    if(!c.allFinite()) return Eigen::Vector3d::Zero();
+    for(std::size_t i = 0; i < x.size(); ++i) rest[i] -= fields[i] * c;
+    return c.head<3>();
+  }
+
+  // The Mobius step of length t: the flow of the boost field c - (c . x) x for time t (each
+  // point slides toward c/|c| along its great circle, tan(theta/2) shrinking by exp(-t |c|)),
+  // plus t times the rest, carried along by the differential of that conformal map.
+  static void boost_trial(const Positions& x, const Eigen::Vector3d& c, const std::vector<Eigen::Vector3d>& rest,
+                          double t, Positions& trial)
+  {
+    const double length = c.norm();
+    const double decay = std::exp(-t * length);
+    for(std::size_t i = 0; i < x.size(); ++i)
+    {
+      Eigen::Vector3d y = x[i], r = rest[i];
+      if(length > 0)
+      {
+        const Eigen::Vector3d u = c / length;
+        const double cos0 = u.dot(y);
+        Eigen::Vector3d e = y - cos0 * u;
+        const double sin0 = e.norm();
+        if(sin0 > 0)
+        {
+          e /= sin0;
+          const double theta0 = std::atan2(sin0, cos0);
+          const double theta = 2 * std::atan(std::tan(0.5 * theta0) * decay);
+          const Eigen::Vector3d along0 = std::cos(theta0) * e - std::sin(theta0) * u;
+          const Eigen::Vector3d along = std::cos(theta) * e - std::sin(theta) * u;
+          const Eigen::Vector3d across = u.cross(e);
+          r = (std::sin(theta) / sin0) * (r.dot(along0) * along + r.dot(across) * across);
+          y = std::cos(theta) * u + std::sin(theta) * e;
+        }
+      }
+      trial[i] = (y + t * r).normalized();
+    }
+  }
 
   // Orthonormal tangent bases at every vertex; returns the gauge vertex b, the one farthest
   // from the axis through x_a, whose t1 is along x_a x x_b (the rotation about x_a moves b
@@ -318,6 +409,7 @@ private:
   // that step was whole), not from 0: where plain Newton steps keep failing, this saves their
   // factorizations.
   double m_shift = 0;
+  bool m_mobius_steps;
 };
 
 } // namespace internal
