@@ -59,9 +59,8 @@ public:
     std::vector<char> frozen(n, 0);
     Vector B(1), D(1);
     Positions trial(n);
-    Eigen::Vector3d boost = Eigen::Vector3d::Zero();
     std::vector<Eigen::Vector3d> rest;
-    auto make_trial = [&](double t) {
+    auto make_trial = [&](double t, const Eigen::Vector3d& boost) {
       if(m_mobius_steps)
       {
         boost_trial(x, boost, rest, t, trial);
@@ -109,26 +108,30 @@ public:
       Eigen::Vector3d full_boost = Eigen::Vector3d::Zero();
       if(m_mobius_steps) full_boost = split_boost(x, t1, t2, id1, id2, D, rest);
       // The boost capped first; if no step length is accepted, the whole boost.
-      const bool capped = full_boost.norm() > boost_cap();
-      for(int attempt = 0; attempt < (capped ? 2 : 1); ++attempt)
-      for(double t = 1; t > t_min; t *= 0.5)
+      // Boosts to try, each with backtracking: the whole boost and the boost capped at
+      // boost_cap(), the one with the lower merit at full length first.
+      std::vector<Eigen::Vector3d> boosts(1, full_boost);
+      if(full_boost.norm() > boost_cap())
       {
-        boost = attempt == 0 && capped ? Eigen::Vector3d(full_boost * (boost_cap() / full_boost.norm())) : full_boost;
-        make_trial(t);
-        const std::pair<double, double> r = residual_norms(s, trial);
-        // Descent toward the collapsed state (the trivial zero of the residual) is refused.
-        if(r.second < merit && (!keep_positive || non_positive_faces(s, trial) == 0)
-           && collapse_ratio(s, trial) <= (std::max)(0.5, collapse))
-        {
-          x.swap(trial);
-          res = r.first;
-          m_shift = t < 1 ? shift : (shift >= 1e-3 ? shift / 10 : 0.);
-          return STEP_TAKEN;
-        }
+        boosts.insert(boosts.begin(), full_boost * (boost_cap() / full_boost.norm()));
+        if(trial_merit(s, boosts[1], 1., make_trial, trial, merit, keep_positive, collapse).second
+           < trial_merit(s, boosts[0], 1., make_trial, trial, merit, keep_positive, collapse).second)
+          std::swap(boosts[0], boosts[1]);
       }
+      for(const Eigen::Vector3d& c : boosts)
+        for(double t = 1; t > t_min; t *= 0.5)
+        {
+          const std::pair<double, double> r = trial_merit(s, c, t, make_trial, trial, merit, keep_positive, collapse);
+          if(r.second < merit)
+          {
+            x.swap(trial);
+            res = r.first;
+            m_shift = t < 1 ? shift : (shift >= 1e-3 ? shift / 10 : 0.);
+            return STEP_TAKEN;
+          }
+        }
       if(!keep_positive) continue;
-      if(capped) boost = full_boost * (boost_cap() / full_boost.norm());
-      make_trial(t_min);
+      make_trial(t_min, boosts.front());
       for(const auto& f : s.faces)
         if(!is_positive(trial[f[0]], trial[f[1]], trial[f[2]]) && is_positive(x[f[0]], x[f[1]], x[f[2]]))
           for(std::size_t v : f) frozen[v] = 1;
@@ -156,6 +159,23 @@ public:
     d.resize(s.n);
     for(std::size_t i = 0; i < s.n; ++i) d[i] = V[i][0] * t1[i] + V[i][1] * t2[i];
     return true;
+  }
+
+  // The trial step of length t (with Mobius steps, of boost c) and its residual norms; the
+  // merit is infinite if the step is refused: when `keep_positive` and some face is not
+  // positive, or when it moves toward the collapsed state (the trivial zero of the residual).
+  template <typename MakeTrial>
+  static std::pair<double, double> trial_merit(const Spherical_system& s, const Eigen::Vector3d& c, double t,
+                                               MakeTrial& make_trial, const Positions& trial, double merit,
+                                               bool keep_positive, double collapse)
+  {
+    make_trial(t, c);
+    const std::pair<double, double> r = residual_norms(s, trial);
+    const double refused = std::numeric_limits<double>::infinity();
+    if(!(r.second < merit) || (keep_positive && non_positive_faces(s, trial) > 0)
+       || collapse_ratio(s, trial) > (std::max)(0.5, collapse))
+      return std::make_pair(refused, refused);
+    return r;
   }
 
   // The largest boost (its rapidity) of a first trial of a Mobius step.
