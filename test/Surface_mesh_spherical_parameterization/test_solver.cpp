@@ -109,8 +109,64 @@ static void test_whole_system_step(const std::string& file)
   }
 }
 
+// Mobius steps: the boost part of a step is taken as the exact conformal map, which keeps the
+// faces of a certified embedding positive where the linearized boost folds the sphere; and
+// the Mobius path has the merit slope of the plain Newton step (the rotation it drops does
+// not change the merit).
+static void test_mobius_step(const std::string& file)
+{
+  typedef SMSP::internal::Tangent_newton<SMSP::Multilevel_solver<>::Linear_solver> Newton;
+  Mesh m;
+  SMSP_CHECK(SMSP::IO::read_triangle_mesh(file, m).is_valid(), file << ": read");
+  auto wm = m.add_property_map<Mesh::Edge_index, double>("e:w", 1.).first;
+  const SMSP::internal::Spherical_system s = SMSP::internal::make_spherical_system(m, get(CGAL::vertex_index, m), wm);
+  SMSP::internal::Positions x;
+  SMSP::Multilevel_solver<> solver;
+  const SMSP::Solver_report report = solver.solve_rings(SMSP::internal::counterclockwise_rings(m, get(CGAL::vertex_index, m), wm), x);
+  SMSP_CHECK(report.status == SMSP::OK && SMSP::internal::non_positive_faces(s, x) == 0, file << ": solved, untangled");
+  // Length 2: the linearized boost folds the cap c . x > 1/2; a stronger exact boost can turn
+  // over dragknob's largest faces too (2 of them at length 2.5).
+  const Eigen::Vector3d c = 2 * Eigen::Vector3d(1, 2, 3).normalized();
+  const SMSP::internal::Positions none(s.n, Eigen::Vector3d::Zero());
+  SMSP::internal::Positions exact(s.n), linear(s.n);
+  Newton::boost_trial(x, c, none, 1., exact);
+  for(std::size_t i = 0; i < s.n; ++i) linear[i] = (x[i] + c - c.dot(x[i]) * x[i]).normalized();
+  const std::size_t exact_bad = SMSP::internal::non_positive_faces(s, exact);
+  const std::size_t linear_bad = SMSP::internal::non_positive_faces(s, linear);
+  std::cout << file << ": boost of length 2, exact: " << exact_bad << " non-positive faces, linearized: " << linear_bad
+            << std::endl;
+  SMSP_CHECK(exact_bad == 0 && linear_bad > 0, file << ": the exact boost keeps the faces positive, the linearized one not");
+
+  // At the sphere-projected input positions, far from a solution.
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for(auto v : vertices(m)) centroid += Eigen::Vector3d(m.point(v).x(), m.point(v).y(), m.point(v).z()) / double(s.n);
+  for(auto v : vertices(m))
+    x[v] = (Eigen::Vector3d(m.point(v).x(), m.point(v).y(), m.point(v).z()) - centroid).normalized();
+  Newton newton{SMSP::Multilevel_solver<>::Linear_solver()};
+  SMSP::internal::Positions d, rest, plus(s.n), minus(s.n);
+  SMSP_CHECK(newton.direction(s, x, false, d), file << ": Newton direction solved");
+  const Eigen::Vector3d boost = Newton::split_boost(x, d, rest);
+  const double h = 1e-6;
+  auto merit = [&](const SMSP::internal::Positions& y) { return SMSP::internal::residual_norms(s, y).second; };
+  Newton::boost_trial(x, h * boost, rest, h, plus);
+  Newton::boost_trial(x, -h * boost, rest, -h, minus);
+  const double mobius_slope = (merit(plus) - merit(minus)) / (2 * h);
+  for(std::size_t i = 0; i < s.n; ++i)
+  {
+    plus[i] = (x[i] + h * d[i]).normalized();
+    minus[i] = (x[i] - h * d[i]).normalized();
+  }
+  const double plain_slope = (merit(plus) - merit(minus)) / (2 * h);
+  std::cout << file << ": boost " << boost.norm() << ", merit slope along the Mobius step " << mobius_slope
+            << ", along the plain step " << plain_slope << std::endl;
+  SMSP_CHECK(std::abs(mobius_slope - plain_slope) <= 1e-4 * std::abs(plain_slope), file << ": same slope");
+}
+
 int main()
 {
+  test_mobius_step("data/dragknob.off");
+  test_mobius_step("data/spot.off");
+
   test_whole_system_step("data/dragknob.off");
   test_whole_system_step("data/spot.off");
 

@@ -47,9 +47,9 @@ namespace Surface_mesh_spherical_parameterization {
 /// eliminated, rotation gauge fixed, steps accepted only if they lower the residual and keep
 /// every face positive) bring the level close to its solution, so every level starts valid.
 /// The part of a Newton step that is a Mobius boost of the sphere is taken as that exact
-/// conformal map, at first at most 0.3 long; if such steps stop short of the level's
-/// tolerance, the level is solved again from the same start with plain steps, and the lower
-/// residual is kept.
+/// conformal map, its length searched apart from the rest of the step; if such steps stop
+/// short of the level's tolerance, the level is solved again from the same start with plain
+/// steps, and the lower residual is kept.
 /// Level weights blend uniform weights into the inherited ones with the logarithm of the
 /// level size (uniform on the tetrahedron, the given weights on the input mesh): coarse levels
 /// with non-uniform weights may have only degenerate solutions. If Newton stalls, a weight
@@ -404,7 +404,10 @@ private:
   Solver_options m_options;
   Linear_solver m_linear_solver;
   double m_growth = 2;
-  double m_level_tolerance = 1e-6;
+  // Coarse levels are solved tightly, so that a level's start depends less on the path the
+  // levels below it took (bunny with inverse-length weights, Mobius steps: residual 0.93 at
+  // 60 s with 1e-6, certified in 18 s with 1e-9).
+  double m_level_tolerance = 1e-9;
   std::size_t m_small_level = 5000;  // coarser levels fall back to relaxation when Newton stalls
   int m_sweeps = 5;
   std::size_t m_inverse_iterations = 0;

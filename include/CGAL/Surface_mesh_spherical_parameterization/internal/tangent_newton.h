@@ -29,8 +29,8 @@ template <typename LinearSolverTraits>
 class Tangent_newton
 {
 public:
-  // With `mobius_steps`, the part of each step that is a Mobius boost is taken exactly and
-  // at most `boost_cap()` long (see split_boost()).
+  // With `mobius_steps`, the part of each step that is a Mobius boost (see split_boost()) is
+  // taken as that conformal map, and its length is searched apart from the rest of the step.
   explicit Tangent_newton(const LinearSolverTraits& solver, bool mobius_steps = false)
     : m_solver(solver), m_mobius_steps(mobius_steps)
   {}
@@ -59,7 +59,7 @@ public:
     std::vector<char> frozen(n, 0);
     Vector B(1), D(1);
     Positions trial(n);
-    std::vector<Eigen::Vector3d> rest;
+    Positions rest;
     auto make_trial = [&](double t, const Eigen::Vector3d& boost) {
       if(m_mobius_steps)
       {
@@ -106,32 +106,50 @@ public:
       factored = true;
       const double t_min = shift == 0 ? 1e-4 : 0.1;
       Eigen::Vector3d full_boost = Eigen::Vector3d::Zero();
-      if(m_mobius_steps) full_boost = split_boost(x, t1, t2, id1, id2, D, rest);
-      // The boost capped first; if no step length is accepted, the whole boost.
-      // Boosts to try, each with backtracking: the whole boost and the boost capped at
-      // boost_cap(), the one with the lower merit at full length first.
-      std::vector<Eigen::Vector3d> boosts(1, full_boost);
-      if(full_boost.norm() > boost_cap())
+      if(m_mobius_steps)
       {
-        boosts.insert(boosts.begin(), full_boost * (boost_cap() / full_boost.norm()));
-        if(trial_merit(s, boosts[1], 1., make_trial, trial, merit, keep_positive, collapse).second
-           < trial_merit(s, boosts[0], 1., make_trial, trial, merit, keep_positive, collapse).second)
-          std::swap(boosts[0], boosts[1]);
-      }
-      for(const Eigen::Vector3d& c : boosts)
-        for(double t = 1; t > t_min; t *= 0.5)
+        Positions d(n, Eigen::Vector3d::Zero());
+        for(std::size_t i = 0; i < n; ++i)
         {
-          const std::pair<double, double> r = trial_merit(s, c, t, make_trial, trial, merit, keep_positive, collapse);
-          if(r.second < merit)
+          if(id1[i] >= 0) d[i] += D[id1[i]] * t1[i];
+          if(id2[i] >= 0) d[i] += D[id2[i]] * t2[i];
+        }
+        full_boost = split_boost(x, d, rest);
+      }
+      // Each step length t is tried with boosts of the lengths below: the Newton step's (the
+      // whole boost, t |c|), that one capped at boost_cap(), a quarter and a sixteenth of it,
+      // and none; the one with the lowest merit is kept. The boost is searched apart from the
+      // rest because the residual depends on it only weakly: near a solution, the Newton boost
+      // is often radians long while the rest of the step is short (bunny, Tutte weights, input
+      // mesh at merit 1e-6: boosts of 0.5 to 22), and taken together both are cut short.
+      const double boost_length = full_boost.norm();
+      for(double t = 1; t > t_min; t *= 0.5)
+      {
+        std::pair<double, double> best(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+        Eigen::Vector3d best_boost = Eigen::Vector3d::Zero();
+        const double full = t * boost_length;
+        const double lengths[5] = {full, (std::min)(full, boost_cap()), full / 4, full / 16, 0.};
+        for(int k = 0; k < (m_mobius_steps ? 5 : 1); ++k)
+        {
+          const Eigen::Vector3d boost = full > 0 ? Eigen::Vector3d(full_boost * (lengths[k] / boost_length)) : full_boost;
+          const std::pair<double, double> r = trial_merit(s, boost, t, make_trial, trial, merit, keep_positive, collapse);
+          if(r.second < best.second)
           {
-            x.swap(trial);
-            res = r.first;
-            m_shift = t < 1 ? shift : (shift >= 1e-3 ? shift / 10 : 0.);
-            return STEP_TAKEN;
+            best = r;
+            best_boost = boost;
           }
         }
+        if(best.second < merit)
+        {
+          make_trial(t, best_boost);
+          x.swap(trial);
+          res = best.first;
+          m_shift = t < 1 ? shift : (shift >= 1e-3 ? shift / 10 : 0.);
+          return STEP_TAKEN;
+        }
+      }
       if(!keep_positive) continue;
-      make_trial(t_min, boosts.front());
+      make_trial(t_min, t_min * full_boost);
       for(const auto& f : s.faces)
         if(!is_positive(trial[f[0]], trial[f[1]], trial[f[2]]) && is_positive(x[f[0]], x[f[1]], x[f[2]]))
           for(std::size_t v : f) frozen[v] = 1;
@@ -161,51 +179,25 @@ public:
     return true;
   }
 
-  // The trial step of length t (with Mobius steps, of boost c) and its residual norms; the
-  // merit is infinite if the step is refused: when `keep_positive` and some face is not
-  // positive, or when it moves toward the collapsed state (the trivial zero of the residual).
-  template <typename MakeTrial>
-  static std::pair<double, double> trial_merit(const Spherical_system& s, const Eigen::Vector3d& c, double t,
-                                               MakeTrial& make_trial, const Positions& trial, double merit,
-                                               bool keep_positive, double collapse)
-  {
-    make_trial(t, c);
-    const std::pair<double, double> r = residual_norms(s, trial);
-    const double refused = std::numeric_limits<double>::infinity();
-    if(!(r.second < merit) || (keep_positive && non_positive_faces(s, trial) > 0)
-       || collapse_ratio(s, trial) > (std::max)(0.5, collapse))
-      return std::make_pair(refused, refused);
-    return r;
-  }
-
-  // The largest boost (its rapidity) of a first trial of a Mobius step.
+  // The length (rapidity) at which one of the boosts tried is capped.
   static double boost_cap() { return 0.3; }
 
-private:
-  typedef typename LinearSolverTraits::Matrix Matrix;
-  typedef typename LinearSolverTraits::Vector Vector;
-
-  // Splits the step D (in the tangent bases) into a Mobius boost, the field c - (c . x_i) x_i,
+  // Splits the step d (tangent vectors) into a Mobius boost, the field c - (c . x_i) x_i,
   // and the rest, by least squares together with a rotation w x x_i, which is a pure gauge and
   // dropped. Returns c. Why: away from a solution, the Newton step is often almost entirely
-  // such a boost, many radians long (on armadillo's level of 1,557 vertices, 90% of a step
-  // whose median length was 7.6); the linearized boost x_i + c - (c . x_i) x_i folds the sphere
-  // once |c| > 1, where the boost itself keeps every small face positive.
-  static Eigen::Vector3d split_boost(const Positions& x, const std::vector<Eigen::Vector3d>& t1,
-                                     const std::vector<Eigen::Vector3d>& t2, const std::vector<long>& id1,
-                                     const std::vector<long>& id2, const Vector& D, std::vector<Eigen::Vector3d>& rest)
+  // such a boost and rotation, radians long (on armadillo's level of 1,557 vertices with Tutte
+  // weights, 99.99% of a step whose median length was 7.6); the linearized boost
+  // x_i + c - (c . x_i) x_i folds the sphere once |c| > 1, where the boost itself keeps every
+  // small face positive.
+  static Eigen::Vector3d split_boost(const Positions& x, const Positions& d, Positions& rest)
   {
     typedef Eigen::Matrix<double, 6, 1> Vector6;
     Eigen::Matrix<double, 6, 6> G = Eigen::Matrix<double, 6, 6>::Zero();
     Vector6 h = Vector6::Zero();
     std::vector<Eigen::Matrix<double, 3, 6> > fields(x.size());
-    rest.resize(x.size());
+    rest = d;
     for(std::size_t i = 0; i < x.size(); ++i)
     {
-      Eigen::Vector3d d = Eigen::Vector3d::Zero();
-      if(id1[i] >= 0) d += D[id1[i]] * t1[i];
-      if(id2[i] >= 0) d += D[id2[i]] * t2[i];
-      rest[i] = d;
       for(int k = 0; k < 3; ++k)
       {
         const Eigen::Vector3d e = Eigen::Vector3d::Unit(k);
@@ -213,7 +205,7 @@ private:
         fields[i].col(k + 3) = e.cross(x[i]);
       }
       G += fields[i].transpose() * fields[i];
-      h += fields[i].transpose() * d;
+      h += fields[i].transpose() * d[i];
     }
     const Vector6 c = G.ldlt().solve(h);
     if(!c.allFinite()) return Eigen::Vector3d::Zero();
@@ -221,14 +213,14 @@ private:
     return c.head<3>();
   }
 
-  // The Mobius step of length t: the flow of the boost field c - (c . x) x for time t (each
-  // point slides toward c/|c| along its great circle, tan(theta/2) shrinking by exp(-t |c|)),
-  // plus t times the rest, carried along by the differential of that conformal map.
-  static void boost_trial(const Positions& x, const Eigen::Vector3d& c, const std::vector<Eigen::Vector3d>& rest,
-                          double t, Positions& trial)
+  // A Mobius step: the flow of the boost field c - (c . x) x for time 1 (each point slides
+  // toward c/|c| along its great circle, tan(theta/2) shrinking by exp(-|c|)), plus t times
+  // the rest, carried along by the differential of that conformal map.
+  static void boost_trial(const Positions& x, const Eigen::Vector3d& c, const Positions& rest, double t,
+                          Positions& trial)
   {
     const double length = c.norm();
-    const double decay = std::exp(-t * length);
+    const double decay = std::exp(-length);
     for(std::size_t i = 0; i < x.size(); ++i)
     {
       Eigen::Vector3d y = x[i], r = rest[i];
@@ -252,6 +244,27 @@ private:
       }
       trial[i] = (y + t * r).normalized();
     }
+  }
+
+private:
+  typedef typename LinearSolverTraits::Matrix Matrix;
+  typedef typename LinearSolverTraits::Vector Vector;
+
+  // The trial step of length t (with Mobius steps, with boost c) and its residual norms; the
+  // merit is infinite if the step is refused: when `keep_positive` and some face is not
+  // positive, or when it moves toward the collapsed state (the trivial zero of the residual).
+  template <typename MakeTrial>
+  static std::pair<double, double> trial_merit(const Spherical_system& s, const Eigen::Vector3d& c, double t,
+                                               MakeTrial& make_trial, const Positions& trial, double merit,
+                                               bool keep_positive, double collapse)
+  {
+    make_trial(t, c);
+    const std::pair<double, double> r = residual_norms(s, trial);
+    const double refused = std::numeric_limits<double>::infinity();
+    if(!(r.second < merit) || (keep_positive && non_positive_faces(s, trial) > 0)
+       || collapse_ratio(s, trial) > (std::max)(0.5, collapse))
+      return std::make_pair(refused, refused);
+    return r;
   }
 
   // Orthonormal tangent bases at every vertex; returns the gauge vertex b, the one farthest
