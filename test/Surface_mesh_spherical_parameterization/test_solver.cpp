@@ -75,6 +75,18 @@ static void test_hierarchy(const std::string& file)
   std::cout << file << ": " << h.number_of_rounds() << " rounds down to the tetrahedron, restored" << std::endl;
 }
 
+// The input positions, centred and projected on the unit sphere.
+static SMSP::internal::Positions projected_positions(const Mesh& m)
+{
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for(auto v : vertices(m))
+    centroid += Eigen::Vector3d(m.point(v).x(), m.point(v).y(), m.point(v).z()) / double(num_vertices(m));
+  SMSP::internal::Positions x;
+  for(auto v : vertices(m))
+    x.push_back((Eigen::Vector3d(m.point(v).x(), m.point(v).y(), m.point(v).z()) - centroid).normalized());
+  return x;
+}
+
 // The Newton step of the whole system lowers every equation to first order, also the three
 // the gauge leaves out: the merit (sum of squared residuals) falls with slope -2 merit.
 // Checked by central differences at a configuration far from a solution.
@@ -84,11 +96,7 @@ static void test_whole_system_step(const std::string& file)
   SMSP_CHECK(SMSP::IO::read_triangle_mesh(file, m).is_valid(), file << ": read");
   auto wm = m.add_property_map<Mesh::Edge_index, double>("e:w", 1.).first;
   const SMSP::internal::Spherical_system s = SMSP::internal::make_spherical_system(m, get(CGAL::vertex_index, m), wm);
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  for(auto v : vertices(m)) centroid += Eigen::Vector3d(m.point(v).x(), m.point(v).y(), m.point(v).z()) / double(s.n);
-  SMSP::internal::Positions x;
-  for(auto v : vertices(m))
-    x.push_back((Eigen::Vector3d(m.point(v).x(), m.point(v).y(), m.point(v).z()) - centroid).normalized());
+  const SMSP::internal::Positions x = projected_positions(m);
   SMSP::internal::Tangent_newton<SMSP::Multilevel_solver<>::Linear_solver> newton{
     SMSP::Multilevel_solver<>::Linear_solver()};
   const double merit = SMSP::internal::residual_norms(s, x).second;
@@ -137,11 +145,7 @@ static void test_mobius_step(const std::string& file)
             << std::endl;
   SMSP_CHECK(exact_bad == 0 && linear_bad > 0, file << ": the exact boost keeps the faces positive, the linearized one not");
 
-  // At the sphere-projected input positions, far from a solution.
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  for(auto v : vertices(m)) centroid += Eigen::Vector3d(m.point(v).x(), m.point(v).y(), m.point(v).z()) / double(s.n);
-  for(auto v : vertices(m))
-    x[v] = (Eigen::Vector3d(m.point(v).x(), m.point(v).y(), m.point(v).z()) - centroid).normalized();
+  x = projected_positions(m);  // far from a solution
   Newton newton{SMSP::Multilevel_solver<>::Linear_solver()};
   SMSP::internal::Positions d, rest, plus(s.n), minus(s.n);
   SMSP_CHECK(newton.direction(s, x, false, d), file << ": Newton direction solved");

@@ -129,8 +129,9 @@ public:
         Eigen::Vector3d best_boost = Eigen::Vector3d::Zero();
         const double full = t * boost_length;
         const double lengths[5] = {full, (std::min)(full, boost_cap()), full / 4, full / 16, 0.};
-        for(int k = 0; k < (m_mobius_steps ? 5 : 1); ++k)
+        for(int k = 0; k < (m_mobius_steps && full > 0 ? 5 : 1); ++k)
         {
+          if(k == 1 && full <= boost_cap()) continue;  // the same boost as k = 0
           const Eigen::Vector3d boost = full > 0 ? Eigen::Vector3d(full_boost * (lengths[k] / boost_length)) : full_boost;
           const std::pair<double, double> r = trial_merit(s, boost, t, make_trial, trial, merit, keep_positive, collapse);
           if(r.second < best.second)
