@@ -29,8 +29,10 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -61,7 +63,7 @@ SMSP::Weight_type parse_weights(const std::string& name)
 }
 
 typedef CGAL::Eigen_sparse_matrix<double>::EigenType Sparse;
-template <typename EigenSolver> using Traits = CGAL::Eigen_solver_traits<EigenSolver>;
+template <typename EigenSolver> using Traits = SMSP::Eigen_pattern_reusing_solver_traits<EigenSolver>;
 
 // The nonlinear solver and its linear backend named on the command line.
 template <typename Run>
@@ -70,14 +72,23 @@ SMSP::Parameterization_result with_solver(const std::string& solver, const std::
 {
   auto pick = [&](auto traits) {
     typedef decltype(traits) T;
-    if(solver == "relaxation-newton") return run(SMSP::Relaxation_Newton_solver<T>());
-    SMSP::Multilevel_solver<T> multilevel;
+    if(solver == "relaxation-newton") return run(SMSP::Relaxation_Newton_solver<T>(SMSP::Solver_options(), traits));
+    SMSP::Multilevel_solver<T> multilevel(SMSP::Solver_options(), traits);
     multilevel.inverse_iterations() = inverse_iterations;
     return run(multilevel);
   };
   if(backend == "lu") return pick(Traits<Eigen::SparseLU<Sparse, Eigen::COLAMDOrdering<int> > >());
 #ifdef SMSP_HAS_SUITESPARSE
-  if(backend == "cholmod") return pick(Traits<Eigen::CholmodSimplicialLDLT<Sparse> >());
+  if(backend == "cholmod")
+  {
+    // CHOLMOD's default ordering here is AMD; its METIS nested dissection halves the flops of
+    // the factorization (armadillo_loop1: 4.1e9 instead of 8.1e9) and, analyzed once per
+    // level, costs little.
+    Traits<Eigen::CholmodSimplicialLDLT<Sparse> > cholmod;
+    cholmod.solver().cholmod().nmethods = 1;
+    cholmod.solver().cholmod().method[0].ordering = CHOLMOD_METIS;
+    return pick(cholmod);
+  }
   if(backend == "umfpack") return pick(Traits<Eigen::UmfPackLU<Sparse> >());
 #endif
   if(backend != "ldlt") throw std::runtime_error("backend " + backend + " not available in this build");
@@ -219,6 +230,8 @@ int main(int argc, char** argv)
     }
   }
   std::vector<std::pair<double, double>> series;  // (vertices, total seconds) of the Loop series
+  bool series_certified = true;
+  std::vector<std::string> subdivided;  // written to the temporary directory, removed at the end
   if(loops > 0)
   {
     Mesh mesh;
@@ -226,9 +239,11 @@ int main(int argc, char** argv)
     for(int k = 1; k <= loops; ++k)
     {
       CGAL::Subdivision_method_3::Loop_subdivision(mesh, CGAL::parameters::number_of_iterations(1));
-      const std::string out = "loop" + std::to_string(k) + "_" + base_name(files.front());
+      const std::string out = (std::filesystem::temp_directory_path()
+                               / ("loop" + std::to_string(k) + "_" + base_name(files.front()))).string();
       CGAL::IO::write_polygon_mesh(out, mesh, CGAL::parameters::stream_precision(17));
       files.push_back(out);
+      subdivided.push_back(out);
     }
   }
   auto split = [](const std::string& list) {
@@ -247,13 +262,28 @@ int main(int argc, char** argv)
       {
         const json r = run_child(argv[0], f, w, solver, b, inverse_iterations, max_seconds);
         print_row(r);
-        if(loops > 0 && w == weights.front() && b == backends.front() && r.contains("vertices") && f != files.front())
+        if(loops > 0 && w == weights.front() && b == backends.front() && r.contains("vertices")
+           && (f == files.front() || std::find(subdivided.begin(), subdivided.end(), f) != subdivided.end()))
+        {
           series.emplace_back(r["vertices"].get<double>(), r["total"].get<double>());
+          series_certified = series_certified && r["verdict"] == "certified";
+        }
       }
+  for(const std::string& f : subdivided) std::remove(f.c_str());
   if(series.size() >= 2)
   {
-    const double e = std::log(series.back().second / series.front().second) / std::log(series.back().first / series.front().first);
-    std::cout << "growth exponent of the total time over the Loop series (" << weights.front() << "): " << std::setprecision(3) << e << std::endl;
+    // Least-squares slope of log(total time) over log(vertices).
+    double mx = 0, my = 0, sxy = 0, sxx = 0;
+    for(const auto& p : series) { mx += std::log(p.first) / series.size(); my += std::log(p.second) / series.size(); }
+    for(const auto& p : series)
+    {
+      sxy += (std::log(p.first) - mx) * (std::log(p.second) - my);
+      sxx += CGAL::square(std::log(p.first) - mx);
+    }
+    std::cout << "growth exponent of the total time over the Loop series (" << weights.front() << ", " << series.size()
+              << " meshes, least squares): " << std::setprecision(3) << sxy / sxx
+              << (series_certified ? "" : " -- not a measure of the solver's growth: some runs were not certified (time limit)")
+              << std::endl;
   }
   return EXIT_SUCCESS;
 }

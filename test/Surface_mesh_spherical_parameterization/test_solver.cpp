@@ -9,6 +9,7 @@
 #include <CGAL/boost/graph/copy_face_graph.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 namespace SMSP = CGAL::Surface_mesh_spherical_parameterization;
@@ -168,8 +169,69 @@ static void test_mobius_step(const std::string& file)
   SMSP_CHECK(std::abs(mobius_slope - plain_slope) <= 1e-4 * std::abs(plain_slope), file << ": same slope");
 }
 
+// Eigen_pattern_reusing_solver_traits: one analysis per pattern, shared by copies, and the
+// same solutions as CGAL::Eigen_solver_traits.
+static void test_pattern_reuse()
+{
+  typedef SMSP::Eigen_pattern_reusing_solver_traits<> Traits;
+  typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Traits::Matrix::EigenType> > Plain;
+  // A cycle of n vertices with a chord 0 - n/2: a Laplacian plus a diagonal `shift`; with
+  // `chord` false the pattern differs.
+  auto matrix = [](int n, double shift, bool chord) {
+    Traits::Matrix A(n);
+    for(int i = 0; i < n; ++i)
+    {
+      const int j = (i + 1) % n;
+      A.add_coef(i, i, 2 + shift + 0.1 * i);
+      A.add_coef(i, j, -1);
+      A.add_coef(j, i, -1);
+    }
+    if(chord)
+    {
+      A.add_coef(0, n / 2, -0.5);
+      A.add_coef(n / 2, 0, -0.5);
+      A.add_coef(0, 0, 0.5);
+      A.add_coef(n / 2, n / 2, 0.5);
+    }
+    return A;
+  };
+  const int n = 40;
+  Traits::Vector B(n);
+  for(int i = 0; i < n; ++i) B[i] = std::sin(double(i));
+  Traits traits;
+  Traits copy = traits;
+  auto agrees = [&](Traits& t, const Traits::Matrix& A) {
+    Plain plain;
+    Traits::Vector X(n), Y(n);
+    double d1 = 0, d2 = 0;
+    if(!t.factor(A, d1) || !t.linear_solver(B, X) || !plain.factor(A, d2) || !plain.linear_solver(B, Y)) return false;
+    return d1 == 1 && (X.eigen_object() - Y.eigen_object()).norm() <= 1e-12 * Y.eigen_object().norm();
+  };
+  SMSP_CHECK(agrees(traits, matrix(n, 0.5, true)) && agrees(traits, matrix(n, 3., true)) && agrees(copy, matrix(n, 1., true)),
+             "pattern reuse: same solutions as Eigen_solver_traits");
+  SMSP_CHECK(traits.number_of_analyses() == 1 && traits.number_of_factorizations() == 3,
+             "pattern reuse: 3 factorizations of one pattern, by the traits and a copy, analyze it once: "
+               << traits.number_of_analyses() << " analyses");
+  SMSP_CHECK(agrees(traits, matrix(n, 0.5, false)) && traits.number_of_analyses() == 2,
+             "pattern reuse: another pattern is analyzed");
+  SMSP_CHECK(agrees(traits, matrix(n, 0.5, true)) && traits.number_of_analyses() == 3,
+             "pattern reuse: the first pattern again is analyzed again");
+
+  // In the multilevel solve, the Newton matrices of a level share one pattern.
+  Traits newton;
+  const SMSP::Parameterization_result r =
+    run("data/spot.off", SMSP::Weight_type::TUTTE, SMSP::Multilevel_solver<Traits>(SMSP::Solver_options(), newton));
+  SMSP_CHECK(r.is_valid() && newton.number_of_analyses() <= 2 * r.solver.levels.size()
+               && 4 * newton.number_of_analyses() < newton.number_of_factorizations(),
+             "pattern reuse on spot: " << newton.number_of_analyses() << " analyses, "
+                                       << newton.number_of_factorizations() << " factorizations, "
+                                       << r.solver.levels.size() << " levels");
+}
+
 int main()
 {
+  test_pattern_reuse();
+
   test_mobius_step("data/dragknob.off");
   test_mobius_step("data/spot.off");
 

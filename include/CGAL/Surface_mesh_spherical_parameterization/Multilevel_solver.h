@@ -8,6 +8,7 @@
 
 /// \file Multilevel_solver.h
 
+#include <CGAL/Surface_mesh_spherical_parameterization/Eigen_pattern_reusing_solver_traits.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Relaxation_Newton_solver.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Solver_report.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/Collapse_hierarchy.h>
@@ -17,7 +18,6 @@
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/tangent_newton.h>
 
 #include <CGAL/Default.h>
-#include <CGAL/Eigen_solver_traits.h>
 #include <Eigen/SparseCholesky>
 
 #include <algorithm>
@@ -76,7 +76,7 @@ public:
 #ifndef DOXYGEN_RUNNING
   typedef typename CGAL::Default::Get<
     SparseLinearAlgebraTraits_d,
-    CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType> > >::type
+    Eigen_pattern_reusing_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType> > >::type
     Linear_solver;
 #else
   /// the sparse linear solver

@@ -55,9 +55,8 @@ public:
     // block every step. When positivity is kept, the vertices of the faces that turned over
     // even for the shortest step of one shift are frozen (their unknowns and equations
     // dropped) for the next shifts, so that the rest of the mesh still moves.
-    std::vector<long> id1(n), id2(n);
-    std::vector<char> frozen(n, 0);
-    Vector B(1), D(1);
+    std::vector<char> frozen(n, 0), pinned;
+    Vector B(static_cast<int>(2 * n)), D(static_cast<int>(2 * n));
     Positions trial(n), best_trial(n);
     Positions rest;
     auto make_trial = [&](double t, const Eigen::Vector3d& boost) {
@@ -67,12 +66,7 @@ public:
         return;
       }
       for(std::size_t i = 0; i < n; ++i)
-      {
-        Eigen::Vector3d y = x[i];
-        if(id1[i] >= 0) y += t * D[id1[i]] * t1[i];
-        if(id2[i] >= 0) y += t * D[id2[i]] * t2[i];
-        trial[i] = y.normalized();
-      }
+        trial[i] = (x[i] + t * (D[2 * i] * t1[i] + D[2 * i + 1] * t2[i])).normalized();
     };
     const double merit = residual_norms(s, x).second;
     // Where the equations left out by the gauge hold most of the merit, the pinned step
@@ -91,22 +85,19 @@ public:
     for(double shift : shifts)
     {
       if(shift != shifts.front() && must_stop()) break;
-      const long m = number_unknowns(a, b, frozen, id1, id2);
-      if(m == 0) break;  // every vertex frozen
-      B.resize(m);
-      D.resize(m);
-      Matrix A(static_cast<int>(m));  // the (rows, columns) constructor of CGAL 5.5.1 reads an uninitialized flag
-      assemble(s, x, t1, t2, id1, id2, shift, A, B);
+      if(pin_unknowns(a, b, frozen, pinned) == 2 * n) break;  // every vertex frozen
+      Matrix A(static_cast<int>(2 * n));  // the (rows, columns) constructor of CGAL 5.5.1 reads an uninitialized flag
+      assemble(s, x, t1, t2, pinned, shift, A, B);
       double det = 1;
       bool solved = m_solver.factor(A, det) && m_solver.linear_solver(B, D) && det == 1;
-      for(long k = 0; solved && k < m; ++k)
+      for(std::size_t k = 0; solved && k < 2 * n; ++k)
         solved = std::isfinite(D[k]);
-      if(solved && whole_system) solved = correct_gauge(s, x, t1, t2, id1, id2, a, b, shift, D);
+      if(solved && whole_system) solved = correct_gauge(s, x, t1, t2, pinned, a, b, shift, D);
       if(!solved) continue;
       factored = true;
       const double t_min = shift == 0 ? 1e-4 : 0.1;
       Eigen::Vector3d full_boost = Eigen::Vector3d::Zero();
-      if(m_mobius_steps) full_boost = split_boost(x, tangent_vectors(D, t1, t2, id1, id2), rest);
+      if(m_mobius_steps) full_boost = split_boost(x, tangent_vectors(D, t1, t2), rest);
       // Each step length t is tried with boosts of the lengths below: the Newton step's (the
       // whole boost, t |c|), that one capped at boost_cap(), a quarter and a sixteenth of it,
       // and none; the one with the lowest merit is kept. The boost is searched apart from the
@@ -155,15 +146,16 @@ public:
     std::vector<Eigen::Vector3d> t1, t2;
     const std::size_t a = 0;
     const std::size_t b = tangent_bases(x, a, t1, t2);
-    std::vector<long> id1(s.n), id2(s.n);
-    const long m = number_unknowns(a, b, std::vector<char>(s.n, 0), id1, id2);
+    std::vector<char> pinned;
+    pin_unknowns(a, b, std::vector<char>(s.n, 0), pinned);
+    const int m = static_cast<int>(2 * s.n);
     Vector B(m), D(m);
-    Matrix A(static_cast<int>(m));
-    assemble(s, x, t1, t2, id1, id2, 0., A, B);
+    Matrix A(m);
+    assemble(s, x, t1, t2, pinned, 0., A, B);
     double det = 1;
     if(!m_solver.factor(A, det) || !m_solver.linear_solver(B, D) || det != 1) return false;
-    if(whole_system && !correct_gauge(s, x, t1, t2, id1, id2, a, b, 0., D)) return false;
-    d = tangent_vectors(D, t1, t2, id1, id2);
+    if(whole_system && !correct_gauge(s, x, t1, t2, pinned, a, b, 0., D)) return false;
+    d = tangent_vectors(D, t1, t2);
     return true;
   }
 
@@ -283,45 +275,46 @@ private:
     return b;
   }
 
-  // Unknown numbering: vertex a and frozen vertices have none, vertex b only its t2
-  // component. Returns the number of unknowns.
-  static long number_unknowns(std::size_t a, std::size_t b, const std::vector<char>& frozen, std::vector<long>& id1,
-                              std::vector<long>& id2)
+  // Unknowns 2i and 2i + 1 are the t1 and t2 components of vertex i. Pinned (not moved):
+  // both of vertex a and of frozen vertices, the t1 component of vertex b. Returns their number.
+  static std::size_t pin_unknowns(std::size_t a, std::size_t b, const std::vector<char>& frozen,
+                                  std::vector<char>& pinned)
   {
-    long m = 0;
+    pinned.assign(2 * frozen.size(), 0);
+    std::size_t count = 0;
     for(std::size_t i = 0; i < frozen.size(); ++i)
-    {
-      id1[i] = id2[i] = -1;
-      if(i == a || frozen[i]) continue;
-      if(i != b) id1[i] = m++;
-      id2[i] = m++;
-    }
-    return m;
+      for(int p = 0; p < 2; ++p)
+        if(i == a || frozen[i] || (i == b && p == 0)) count += pinned[2 * i + p] = 1;
+    return count;
   }
 
   // Hessian blocks and right-hand side -g in the tangent bases; `shift` scales a d_i I_2 term.
+  // A pinned unknown gets the equation (unknown) = 0, and its couplings stay in the matrix as
+  // explicit zeros: the pattern is then that of the mesh whatever is pinned, and the linear
+  // solver can keep its symbolic analysis from step to step.
   static void assemble(const Spherical_system& s, const Positions& x, const std::vector<Eigen::Vector3d>& t1,
-                       const std::vector<Eigen::Vector3d>& t2, const std::vector<long>& id1,
-                       const std::vector<long>& id2, double shift, Matrix& A, Vector& B)
+                       const std::vector<Eigen::Vector3d>& t2, const std::vector<char>& pinned, double shift,
+                       Matrix& A, Vector& B)
   {
     for(std::size_t i = 0; i < s.n; ++i)
     {
       const Eigen::Vector3d sum = neighbor_sum(s, x, i);
       const double diag = x[i].dot(sum);  // d_i - alpha_i
-      const long r[2] = {id1[i], id2[i]};
       const Eigen::Vector3d* ti[2] = {&t1[i], &t2[i]};
       for(int p = 0; p < 2; ++p)
       {
-        if(r[p] < 0) continue;
-        B[r[p]] = ti[p]->dot(sum);
-        A.set_coef(r[p], r[p], diag + shift * s.degree[i], true);
+        const long r = static_cast<long>(2 * i + p);
+        B[r] = pinned[r] ? 0. : ti[p]->dot(sum);
+        A.set_coef(r, r, pinned[r] ? 1. : diag + shift * s.degree[i], true);
         for(std::size_t k = s.offset[i]; k < s.offset[i + 1]; ++k)
         {
           const std::size_t j = s.neighbor[k];
-          const long c[2] = {id1[j], id2[j]};
           const Eigen::Vector3d* tj[2] = {&t1[j], &t2[j]};
           for(int q = 0; q < 2; ++q)
-            if(c[q] >= 0) A.set_coef(r[p], c[q], -s.weight[k] * ti[p]->dot(*tj[q]), true);
+          {
+            const long c = static_cast<long>(2 * j + q);
+            A.set_coef(r, c, pinned[r] || pinned[c] ? 0. : -s.weight[k] * ti[p]->dot(*tj[q]), true);
+          }
         }
       }
     }
@@ -336,26 +329,20 @@ private:
     return u - x[i].dot(u) * x[i];
   }
 
-  // The unknowns K in the tangent bases of all vertices (0 where a vertex has no unknown).
-  static Tangents unpack(const Vector& K, const std::vector<long>& id1, const std::vector<long>& id2)
+  // The unknowns K in the tangent bases of all vertices.
+  static Tangents unpack(const Vector& K)
   {
-    Tangents V(id1.size(), Eigen::Vector2d::Zero());
-    for(std::size_t i = 0; i < id1.size(); ++i)
-    {
-      if(id1[i] >= 0) V[i][0] = K[id1[i]];
-      if(id2[i] >= 0) V[i][1] = K[id2[i]];
-    }
+    Tangents V(static_cast<std::size_t>(K.size()) / 2);
+    for(std::size_t i = 0; i < V.size(); ++i) V[i] = Eigen::Vector2d(K[2 * i], K[2 * i + 1]);
     return V;
   }
 
-  // The unknowns K as tangent vectors (zero where a vertex has no unknown).
+  // The unknowns K as tangent vectors.
   static Positions tangent_vectors(const Vector& K, const std::vector<Eigen::Vector3d>& t1,
-                                   const std::vector<Eigen::Vector3d>& t2, const std::vector<long>& id1,
-                                   const std::vector<long>& id2)
+                                   const std::vector<Eigen::Vector3d>& t2)
   {
-    const Tangents V = unpack(K, id1, id2);
-    Positions d(V.size());
-    for(std::size_t i = 0; i < V.size(); ++i) d[i] = V[i][0] * t1[i] + V[i][1] * t2[i];
+    Positions d(t1.size());
+    for(std::size_t i = 0; i < d.size(); ++i) d[i] = K[2 * i] * t1[i] + K[2 * i + 1] * t2[i];
     return d;
   }
 
@@ -386,8 +373,8 @@ private:
   // as extra unknowns) is found from the pinned factorization with three more solves (a
   // bordered system), and its rotation part, which moves no face, is dropped.
   bool correct_gauge(const Spherical_system& s, const Positions& x, const std::vector<Eigen::Vector3d>& t1,
-                     const std::vector<Eigen::Vector3d>& t2, const std::vector<long>& id1,
-                     const std::vector<long>& id2, std::size_t a, std::size_t b, double shift, Vector& D)
+                     const std::vector<Eigen::Vector3d>& t2, const std::vector<char>& pinned, std::size_t a,
+                     std::size_t b, double shift, Vector& D)
   {
     const std::size_t n = s.n;
     const long m = static_cast<long>(D.size());
@@ -396,7 +383,7 @@ private:
     const std::pair<std::size_t, int> left_out[3] = {{a, 0}, {a, 1}, {b, 0}};
     // Step D - sum_k c_k Z_k on the unknowns, plus the rotations c_k R_k everywhere, where
     // A Z_k = (A R_k) on the rows kept; c solves the three rows left out.
-    const Tangents AD = apply(s, t1, t2, diag, unpack(D, id1, id2));
+    const Tangents AD = apply(s, t1, t2, diag, unpack(D));
     Eigen::Matrix3d S;
     Eigen::Vector3d r;
     std::vector<Vector> Z(3, Vector(m));
@@ -409,14 +396,10 @@ private:
         R[i] = Eigen::Vector2d(t1[i].dot(v), t2[i].dot(v));
       }
       const Tangents AR = apply(s, t1, t2, diag, R);
-      Vector Y(m);
-      for(std::size_t i = 0; i < n; ++i)
-      {
-        if(id1[i] >= 0) Y[id1[i]] = AR[i][0];
-        if(id2[i] >= 0) Y[id2[i]] = AR[i][1];
-      }
+      Vector Y(static_cast<int>(m));
+      for(long u = 0; u < m; ++u) Y[u] = pinned[u] ? 0. : AR[u / 2][u % 2];
       if(!m_solver.linear_solver(Y, Z[k])) return false;
-      const Tangents AZ = apply(s, t1, t2, diag, unpack(Z[k], id1, id2));
+      const Tangents AZ = apply(s, t1, t2, diag, unpack(Z[k]));
       for(int q = 0; q < 3; ++q)
       {
         const std::size_t i = left_out[q].first;
