@@ -65,8 +65,10 @@ namespace Surface_mesh_spherical_parameterization {
 /// The initial positions in the vertex sphere map are not used.
 ///
 /// \tparam SparseLinearAlgebraTraits_d a model of `SparseLinearAlgebraWithFactorTraits_d` for
-///         the symmetric indefinite Newton systems (one negative eigenvalue); `%Default` is
-///         `CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<...>>`
+///         the symmetric indefinite Newton systems (a few negative eigenvalues: 3 on the input
+///         level of armadillo_loop1 near its solution, by the signs of the LDLT pivots); `%Default` is
+///         `Eigen_pattern_reusing_solver_traits<Eigen::SimplicialLDLT<...>>`: all Newton
+///         matrices of a level have one pattern, which it analyzes once
 ///
 /// \cgalModels `SphericalNonlinearSolver`
 template <typename SparseLinearAlgebraTraits_d = CGAL::Default>

@@ -21,10 +21,10 @@ namespace internal {
 
 // Riemannian Newton on the product of unit spheres for the 4n equations with alpha eliminated:
 // 2 tangent unknowns per vertex, Hessian blocks (d_i - alpha_i) I_2 on the diagonal and
-// -w_ij T_i^T T_j off it. Rotations are a 3-dimensional null space; the gauge fixes vertex a
-// and the component of vertex b along the rotation about x_a, and drops the matching three
-// equations, which the identity sum_i x_i x (L x)_i = 0 makes redundant at a solution (away
-// from one, see correct_gauge()).
+// -w_ij T_i^T T_j off it. Rotations are a 3-dimensional null space; the gauge pins vertex a
+// and the component of vertex b along the rotation about x_a, and leaves out the matching
+// three equations, which the identity sum_i x_i x (L x)_i = 0 makes redundant at a solution
+// (away from one, see correct_gauge()).
 template <typename LinearSolverTraits>
 class Tangent_newton
 {
@@ -53,8 +53,8 @@ public:
     // on the diagonal, which shortens the step and turns it toward the gradient.
     // Active set: a face nearly flat at the start can turn over for every step length and so
     // block every step. When positivity is kept, the vertices of the faces that turned over
-    // even for the shortest step of one shift are frozen (their unknowns and equations
-    // dropped) for the next shifts, so that the rest of the mesh still moves.
+    // even for the shortest step of one shift are frozen (their unknowns pinned) for the next
+    // shifts, so that the rest of the mesh still moves.
     std::vector<char> frozen(n, 0), pinned;
     Vector B(static_cast<int>(2 * n)), D(static_cast<int>(2 * n));
     Positions trial(n), best_trial(n);
