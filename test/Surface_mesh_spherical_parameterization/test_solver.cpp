@@ -4,6 +4,7 @@
 #include "test_support.h"
 
 #include <CGAL/surface_mesh_spherical_parameterization.h>
+#include <CGAL/Eigen_solver_traits.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/boost/graph/copy_face_graph.h>

@@ -8,13 +8,13 @@
 
 /// \file Relaxation_Newton_solver.h
 
+#include <CGAL/Surface_mesh_spherical_parameterization/Eigen_pattern_reusing_solver_traits.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Solver_report.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/Spherical_system.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/Stop_condition.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/tangent_newton.h>
 
 #include <CGAL/Default.h>
-#include <CGAL/Eigen_solver_traits.h>
 #include <Eigen/SparseLU>
 
 #include <algorithm>
@@ -46,7 +46,8 @@ namespace Surface_mesh_spherical_parameterization {
 ///
 /// \tparam SparseLinearAlgebraTraits_d a model of `SparseLinearAlgebraWithFactorTraits_d` for
 ///         the symmetric indefinite Newton systems; `%Default` is
-///         `CGAL::Eigen_solver_traits<Eigen::SparseLU<...>>`
+///         `Eigen_pattern_reusing_solver_traits<Eigen::SparseLU<...>>`: the Newton matrices of a
+///         mesh have one pattern, which it analyzes once
 ///
 /// \cgalModels `SphericalNonlinearSolver`
 template <typename SparseLinearAlgebraTraits_d = CGAL::Default>
@@ -56,8 +57,8 @@ public:
 #ifndef DOXYGEN_RUNNING
   typedef typename CGAL::Default::Get<
     SparseLinearAlgebraTraits_d,
-    CGAL::Eigen_solver_traits<Eigen::SparseLU<CGAL::Eigen_sparse_matrix<double>::EigenType,
-                                              Eigen::COLAMDOrdering<int> > > >::type Linear_solver;
+    Eigen_pattern_reusing_solver_traits<Eigen::SparseLU<CGAL::Eigen_sparse_matrix<double>::EigenType,
+                                                        Eigen::COLAMDOrdering<int> > > >::type Linear_solver;
 #else
   /// the sparse linear solver
   typedef SparseLinearAlgebraTraits_d Linear_solver;
