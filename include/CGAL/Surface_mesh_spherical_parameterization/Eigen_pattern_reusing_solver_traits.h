@@ -26,11 +26,11 @@ namespace Surface_mesh_spherical_parameterization {
 /// solver that keeps the symbolic analysis of the last matrix it factored (fill-reducing
 /// ordering, elimination tree) and redoes it only when the sparsity pattern changes.
 ///
-/// The Newton steps of a level factor matrices of one pattern again and again, with other
-/// values (each step, each Levenberg-Marquardt shift). Eigen's `compute()`, which
-/// `CGAL::Eigen_solver_traits` calls, orders every one anew: with `SimplicialLDLT` on the
-/// 345,929 unknowns of the input level of armadillo_loop1, the analysis takes 1.4 s and the
-/// numeric factorization 5.1 s. Patterns are compared entry by entry, so a matrix of another
+/// The Newton steps of a level often factor matrices of one pattern in a row, with other
+/// values (the Levenberg-Marquardt shifts of a step, and steps that pin the same vertices).
+/// Eigen's `compute()`, which `CGAL::Eigen_solver_traits` calls, orders every one anew: with
+/// `SimplicialLDLT` on the 345,929 unknowns of the input level of armadillo_loop1, the
+/// analysis takes 1.4 s and the numeric factorization 5.1 s. Patterns are compared entry by entry, so a matrix of another
 /// pattern is always analyzed. Copies share the solver and its analysis, as copies of
 /// `CGAL::Eigen_solver_traits` do.
 ///

@@ -46,8 +46,8 @@ namespace Surface_mesh_spherical_parameterization {
 ///
 /// \tparam SparseLinearAlgebraTraits_d a model of `SparseLinearAlgebraWithFactorTraits_d` for
 ///         the symmetric indefinite Newton systems; `%Default` is
-///         `Eigen_pattern_reusing_solver_traits<Eigen::SparseLU<...>>`: the Newton matrices of a
-///         mesh have one pattern, which it analyzes once
+///         `Eigen_pattern_reusing_solver_traits<Eigen::SparseLU<...>>`, which skips the
+///         symbolic analysis when a matrix has the pattern of the one before
 ///
 /// \cgalModels `SphericalNonlinearSolver`
 template <typename SparseLinearAlgebraTraits_d = CGAL::Default>

@@ -21,10 +21,10 @@ namespace internal {
 
 // Riemannian Newton on the product of unit spheres for the 4n equations with alpha eliminated:
 // 2 tangent unknowns per vertex, Hessian blocks (d_i - alpha_i) I_2 on the diagonal and
-// -w_ij T_i^T T_j off it. Rotations are a 3-dimensional null space; the gauge pins vertex a
-// and the component of vertex b along the rotation about x_a, and leaves out the matching
-// three equations, which the identity sum_i x_i x (L x)_i = 0 makes redundant at a solution
-// (away from one, see correct_gauge()).
+// -w_ij T_i^T T_j off it. Rotations are a 3-dimensional null space; the gauge fixes vertex a
+// and the component of vertex b along the rotation about x_a, and drops the matching three
+// equations, which the identity sum_i x_i x (L x)_i = 0 makes redundant at a solution (away
+// from one, see correct_gauge()).
 template <typename LinearSolverTraits>
 class Tangent_newton
 {
@@ -53,10 +53,11 @@ public:
     // on the diagonal, which shortens the step and turns it toward the gradient.
     // Active set: a face nearly flat at the start can turn over for every step length and so
     // block every step. When positivity is kept, the vertices of the faces that turned over
-    // even for the shortest step of one shift are frozen (their unknowns pinned) for the next
-    // shifts, so that the rest of the mesh still moves.
-    std::vector<char> frozen(n, 0), pinned;
-    Vector B(static_cast<int>(2 * n)), D(static_cast<int>(2 * n));
+    // even for the shortest step of one shift are frozen (their unknowns and equations
+    // dropped) for the next shifts, so that the rest of the mesh still moves.
+    std::vector<long> id1(n), id2(n);
+    std::vector<char> frozen(n, 0);
+    Vector B(1), D(1);
     Positions trial(n), best_trial(n);
     Positions rest;
     auto make_trial = [&](double t, const Eigen::Vector3d& boost) {
@@ -66,7 +67,12 @@ public:
         return;
       }
       for(std::size_t i = 0; i < n; ++i)
-        trial[i] = (x[i] + t * (D[2 * i] * t1[i] + D[2 * i + 1] * t2[i])).normalized();
+      {
+        Eigen::Vector3d y = x[i];
+        if(id1[i] >= 0) y += t * D[id1[i]] * t1[i];
+        if(id2[i] >= 0) y += t * D[id2[i]] * t2[i];
+        trial[i] = y.normalized();
+      }
     };
     const double merit = residual_norms(s, x).second;
     // Where the equations left out by the gauge hold most of the merit, the pinned step
@@ -85,19 +91,22 @@ public:
     for(double shift : shifts)
     {
       if(shift != shifts.front() && must_stop()) break;
-      if(pin_unknowns(a, b, frozen, pinned) == 2 * n) break;  // every vertex frozen
-      Matrix A(static_cast<int>(2 * n));  // the (rows, columns) constructor of CGAL 5.5.1 reads an uninitialized flag
-      assemble(s, x, t1, t2, pinned, shift, A, B);
+      const long m = number_unknowns(a, b, frozen, id1, id2);
+      if(m == 0) break;  // every vertex frozen
+      B.resize(m);
+      D.resize(m);
+      Matrix A(static_cast<int>(m));  // the (rows, columns) constructor of CGAL 5.5.1 reads an uninitialized flag
+      assemble(s, x, t1, t2, id1, id2, shift, A, B);
       double det = 1;
       bool solved = m_solver.factor(A, det) && m_solver.linear_solver(B, D) && det == 1;
-      for(std::size_t k = 0; solved && k < 2 * n; ++k)
+      for(long k = 0; solved && k < m; ++k)
         solved = std::isfinite(D[k]);
-      if(solved && whole_system) solved = correct_gauge(s, x, t1, t2, pinned, a, b, shift, D);
+      if(solved && whole_system) solved = correct_gauge(s, x, t1, t2, id1, id2, a, b, shift, D);
       if(!solved) continue;
       factored = true;
       const double t_min = shift == 0 ? 1e-4 : 0.1;
       Eigen::Vector3d full_boost = Eigen::Vector3d::Zero();
-      if(m_mobius_steps) full_boost = split_boost(x, tangent_vectors(D, t1, t2), rest);
+      if(m_mobius_steps) full_boost = split_boost(x, tangent_vectors(D, t1, t2, id1, id2), rest);
       // Each step length t is tried with boosts of the lengths below: the Newton step's (the
       // whole boost, t |c|), that one capped at boost_cap(), a quarter and a sixteenth of it,
       // and none; the one with the lowest merit is kept. The boost is searched apart from the
@@ -146,16 +155,15 @@ public:
     std::vector<Eigen::Vector3d> t1, t2;
     const std::size_t a = 0;
     const std::size_t b = tangent_bases(x, a, t1, t2);
-    std::vector<char> pinned;
-    pin_unknowns(a, b, std::vector<char>(s.n, 0), pinned);
-    const int m = static_cast<int>(2 * s.n);
+    std::vector<long> id1(s.n), id2(s.n);
+    const long m = number_unknowns(a, b, std::vector<char>(s.n, 0), id1, id2);
     Vector B(m), D(m);
-    Matrix A(m);
-    assemble(s, x, t1, t2, pinned, 0., A, B);
+    Matrix A(static_cast<int>(m));
+    assemble(s, x, t1, t2, id1, id2, 0., A, B);
     double det = 1;
     if(!m_solver.factor(A, det) || !m_solver.linear_solver(B, D) || det != 1) return false;
-    if(whole_system && !correct_gauge(s, x, t1, t2, pinned, a, b, 0., D)) return false;
-    d = tangent_vectors(D, t1, t2);
+    if(whole_system && !correct_gauge(s, x, t1, t2, id1, id2, a, b, 0., D)) return false;
+    d = tangent_vectors(D, t1, t2, id1, id2);
     return true;
   }
 
@@ -275,46 +283,45 @@ private:
     return b;
   }
 
-  // Unknowns 2i and 2i + 1 are the t1 and t2 components of vertex i. Pinned (not moved):
-  // both of vertex a and of frozen vertices, the t1 component of vertex b. Returns their number.
-  static std::size_t pin_unknowns(std::size_t a, std::size_t b, const std::vector<char>& frozen,
-                                  std::vector<char>& pinned)
+  // Unknown numbering: vertex a and frozen vertices have none, vertex b only its t2
+  // component. Returns the number of unknowns.
+  static long number_unknowns(std::size_t a, std::size_t b, const std::vector<char>& frozen, std::vector<long>& id1,
+                              std::vector<long>& id2)
   {
-    pinned.assign(2 * frozen.size(), 0);
-    std::size_t count = 0;
+    long m = 0;
     for(std::size_t i = 0; i < frozen.size(); ++i)
-      for(int p = 0; p < 2; ++p)
-        if(i == a || frozen[i] || (i == b && p == 0)) count += pinned[2 * i + p] = 1;
-    return count;
+    {
+      id1[i] = id2[i] = -1;
+      if(i == a || frozen[i]) continue;
+      if(i != b) id1[i] = m++;
+      id2[i] = m++;
+    }
+    return m;
   }
 
   // Hessian blocks and right-hand side -g in the tangent bases; `shift` scales a d_i I_2 term.
-  // A pinned unknown gets the equation (unknown) = 0, and its couplings stay in the matrix as
-  // explicit zeros: the pattern is then that of the mesh whatever is pinned, and the linear
-  // solver can keep its symbolic analysis from step to step.
   static void assemble(const Spherical_system& s, const Positions& x, const std::vector<Eigen::Vector3d>& t1,
-                       const std::vector<Eigen::Vector3d>& t2, const std::vector<char>& pinned, double shift,
-                       Matrix& A, Vector& B)
+                       const std::vector<Eigen::Vector3d>& t2, const std::vector<long>& id1,
+                       const std::vector<long>& id2, double shift, Matrix& A, Vector& B)
   {
     for(std::size_t i = 0; i < s.n; ++i)
     {
       const Eigen::Vector3d sum = neighbor_sum(s, x, i);
       const double diag = x[i].dot(sum);  // d_i - alpha_i
+      const long r[2] = {id1[i], id2[i]};
       const Eigen::Vector3d* ti[2] = {&t1[i], &t2[i]};
       for(int p = 0; p < 2; ++p)
       {
-        const long r = static_cast<long>(2 * i + p);
-        B[r] = pinned[r] ? 0. : ti[p]->dot(sum);
-        A.set_coef(r, r, pinned[r] ? 1. : diag + shift * s.degree[i], true);
+        if(r[p] < 0) continue;
+        B[r[p]] = ti[p]->dot(sum);
+        A.set_coef(r[p], r[p], diag + shift * s.degree[i], true);
         for(std::size_t k = s.offset[i]; k < s.offset[i + 1]; ++k)
         {
           const std::size_t j = s.neighbor[k];
+          const long c[2] = {id1[j], id2[j]};
           const Eigen::Vector3d* tj[2] = {&t1[j], &t2[j]};
           for(int q = 0; q < 2; ++q)
-          {
-            const long c = static_cast<long>(2 * j + q);
-            A.set_coef(r, c, pinned[r] || pinned[c] ? 0. : -s.weight[k] * ti[p]->dot(*tj[q]), true);
-          }
+            if(c[q] >= 0) A.set_coef(r[p], c[q], -s.weight[k] * ti[p]->dot(*tj[q]), true);
         }
       }
     }
@@ -329,20 +336,26 @@ private:
     return u - x[i].dot(u) * x[i];
   }
 
-  // The unknowns K in the tangent bases of all vertices.
-  static Tangents unpack(const Vector& K)
+  // The unknowns K in the tangent bases of all vertices (0 where a vertex has no unknown).
+  static Tangents unpack(const Vector& K, const std::vector<long>& id1, const std::vector<long>& id2)
   {
-    Tangents V(static_cast<std::size_t>(K.size()) / 2);
-    for(std::size_t i = 0; i < V.size(); ++i) V[i] = Eigen::Vector2d(K[2 * i], K[2 * i + 1]);
+    Tangents V(id1.size(), Eigen::Vector2d::Zero());
+    for(std::size_t i = 0; i < id1.size(); ++i)
+    {
+      if(id1[i] >= 0) V[i][0] = K[id1[i]];
+      if(id2[i] >= 0) V[i][1] = K[id2[i]];
+    }
     return V;
   }
 
-  // The unknowns K as tangent vectors.
+  // The unknowns K as tangent vectors (zero where a vertex has no unknown).
   static Positions tangent_vectors(const Vector& K, const std::vector<Eigen::Vector3d>& t1,
-                                   const std::vector<Eigen::Vector3d>& t2)
+                                   const std::vector<Eigen::Vector3d>& t2, const std::vector<long>& id1,
+                                   const std::vector<long>& id2)
   {
-    Positions d(t1.size());
-    for(std::size_t i = 0; i < d.size(); ++i) d[i] = K[2 * i] * t1[i] + K[2 * i + 1] * t2[i];
+    const Tangents V = unpack(K, id1, id2);
+    Positions d(V.size());
+    for(std::size_t i = 0; i < V.size(); ++i) d[i] = V[i][0] * t1[i] + V[i][1] * t2[i];
     return d;
   }
 
@@ -373,8 +386,8 @@ private:
   // as extra unknowns) is found from the pinned factorization with three more solves (a
   // bordered system), and its rotation part, which moves no face, is dropped.
   bool correct_gauge(const Spherical_system& s, const Positions& x, const std::vector<Eigen::Vector3d>& t1,
-                     const std::vector<Eigen::Vector3d>& t2, const std::vector<char>& pinned, std::size_t a,
-                     std::size_t b, double shift, Vector& D)
+                     const std::vector<Eigen::Vector3d>& t2, const std::vector<long>& id1,
+                     const std::vector<long>& id2, std::size_t a, std::size_t b, double shift, Vector& D)
   {
     const std::size_t n = s.n;
     const long m = static_cast<long>(D.size());
@@ -383,7 +396,7 @@ private:
     const std::pair<std::size_t, int> left_out[3] = {{a, 0}, {a, 1}, {b, 0}};
     // Step D - sum_k c_k Z_k on the unknowns, plus the rotations c_k R_k everywhere, where
     // A Z_k = (A R_k) on the rows kept; c solves the three rows left out.
-    const Tangents AD = apply(s, t1, t2, diag, unpack(D));
+    const Tangents AD = apply(s, t1, t2, diag, unpack(D, id1, id2));
     Eigen::Matrix3d S;
     Eigen::Vector3d r;
     std::vector<Vector> Z(3, Vector(m));
@@ -396,10 +409,14 @@ private:
         R[i] = Eigen::Vector2d(t1[i].dot(v), t2[i].dot(v));
       }
       const Tangents AR = apply(s, t1, t2, diag, R);
-      Vector Y(static_cast<int>(m));
-      for(long u = 0; u < m; ++u) Y[u] = pinned[u] ? 0. : AR[u / 2][u % 2];
+      Vector Y(m);
+      for(std::size_t i = 0; i < n; ++i)
+      {
+        if(id1[i] >= 0) Y[id1[i]] = AR[i][0];
+        if(id2[i] >= 0) Y[id2[i]] = AR[i][1];
+      }
       if(!m_solver.linear_solver(Y, Z[k])) return false;
-      const Tangents AZ = apply(s, t1, t2, diag, unpack(Z[k]));
+      const Tangents AZ = apply(s, t1, t2, diag, unpack(Z[k], id1, id2));
       for(int q = 0; q < 3; ++q)
       {
         const std::size_t i = left_out[q].first;
