@@ -170,8 +170,8 @@ static void test_mobius_step(const std::string& file)
   SMSP_CHECK(std::abs(mobius_slope - plain_slope) <= 1e-4 * std::abs(plain_slope), file << ": same slope");
 }
 
-// Eigen_pattern_reusing_solver_traits: one analysis per pattern, shared by copies, and the
-// same solutions as CGAL::Eigen_solver_traits.
+// Eigen_pattern_reusing_solver_traits: it analyzes only when the pattern changes, copies share
+// its analysis, and it gives the solutions of CGAL::Eigen_solver_traits.
 static void test_pattern_reuse()
 {
   typedef SMSP::Eigen_pattern_reusing_solver_traits<> Traits;
