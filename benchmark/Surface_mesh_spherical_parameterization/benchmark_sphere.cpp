@@ -82,8 +82,8 @@ SMSP::Parameterization_result with_solver(const std::string& solver, const std::
   if(backend == "cholmod")
   {
     // CHOLMOD's default ordering here is AMD; its METIS nested dissection halves the flops of
-    // the factorization (armadillo_loop1: 4.1e9 instead of 8.1e9) and, analyzed once per
-    // level, costs little.
+    // the factorization (armadillo_loop1: 4.1e9 instead of 8.1e9) but takes 2.9 s to compute,
+    // which the traits spend only when the pattern changes.
     Traits<Eigen::CholmodSimplicialLDLT<Sparse> > cholmod;
     cholmod.solver().cholmod().nmethods = 1;
     cholmod.solver().cholmod().method[0].ordering = CHOLMOD_METIS;

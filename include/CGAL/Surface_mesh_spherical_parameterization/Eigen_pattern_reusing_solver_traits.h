@@ -27,11 +27,11 @@ namespace Surface_mesh_spherical_parameterization {
 /// ordering, elimination tree) and redoes it only when the sparsity pattern changes.
 ///
 /// The Newton steps of a level often factor matrices of one pattern in a row, with other
-/// values (the Levenberg-Marquardt shifts of a step, and steps that pin the same vertices).
-/// Eigen's `compute()`, which `CGAL::Eigen_solver_traits` calls, orders every one anew: with
-/// `SimplicialLDLT` on the 345,929 unknowns of the input level of armadillo_loop1, the
-/// analysis takes 1.4 s and the numeric factorization 5.1 s. Patterns are compared entry by entry, so a matrix of another
-/// pattern is always analyzed. Copies share the solver and its analysis, as copies of
+/// values (the Levenberg-Marquardt shifts of a step, and steps with the same gauge and frozen
+/// vertices). Eigen's `compute()`, which `CGAL::Eigen_solver_traits` calls, orders every one
+/// anew: with `SimplicialLDLT` on the 345,929 unknowns of the input level of armadillo_loop1,
+/// the analysis takes 1.4 s and the numeric factorization 5.1 s. Patterns are compared entry
+/// by entry, so a matrix of another pattern is always analyzed. Copies share the solver and its analysis, as copies of
 /// `CGAL::Eigen_solver_traits` do.
 ///
 /// \tparam EigenSolverT an Eigen sparse direct solver with `analyzePattern()` and
@@ -104,14 +104,15 @@ private:
   struct State
   {
     Solver solver;
-    // The pattern of the last matrix analyzed (outer empty: none), in compressed storage.
+    // The pattern of the last matrix analyzed (outer empty: none). `eigen_object()` of
+    // CGAL::Eigen_sparse_matrix returns compressed storage, whose index arrays are the pattern.
     Eigen::Index rows = 0;
     std::vector<Storage_index> outer, inner;
     std::size_t analyses = 0, factorizations = 0;
 
     bool same_pattern(const typename Matrix::EigenType& M) const
     {
-      if(!M.isCompressed() || M.rows() != rows || outer.size() != std::size_t(M.outerSize()) + 1
+      if(M.rows() != rows || outer.size() != std::size_t(M.outerSize()) + 1
          || inner.size() != std::size_t(M.nonZeros()))
         return false;
       return std::equal(outer.begin(), outer.end(), M.outerIndexPtr())
@@ -120,9 +121,6 @@ private:
 
     void store_pattern(const typename Matrix::EigenType& M)
     {
-      outer.clear();
-      inner.clear();
-      if(!M.isCompressed()) return;  // never taken as the same pattern
       rows = M.rows();
       outer.assign(M.outerIndexPtr(), M.outerIndexPtr() + M.outerSize() + 1);
       inner.assign(M.innerIndexPtr(), M.innerIndexPtr() + M.nonZeros());
