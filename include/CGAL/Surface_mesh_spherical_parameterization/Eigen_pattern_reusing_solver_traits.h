@@ -31,8 +31,8 @@ namespace Surface_mesh_spherical_parameterization {
 /// vertices). Eigen's `compute()`, which `CGAL::Eigen_solver_traits` calls, orders every one
 /// anew: with `SimplicialLDLT` on the 345,929 unknowns of the input level of armadillo_loop1,
 /// the analysis takes 1.4 s and the numeric factorization 5.1 s. Patterns are compared entry
-/// by entry, so a matrix of another pattern is always analyzed. Copies share the solver and its analysis, as copies of
-/// `CGAL::Eigen_solver_traits` do.
+/// by entry, so a matrix of another pattern is always analyzed. Copies share the solver and
+/// its analysis, as copies of `CGAL::Eigen_solver_traits` do.
 ///
 /// \tparam EigenSolverT an Eigen sparse direct solver with `analyzePattern()` and
 ///         `factorize()`, such as `Eigen::SimplicialLDLT`, `Eigen::SparseLU` or the CHOLMOD and

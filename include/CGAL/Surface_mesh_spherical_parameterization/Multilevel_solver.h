@@ -66,9 +66,9 @@ namespace Surface_mesh_spherical_parameterization {
 ///
 /// \tparam SparseLinearAlgebraTraits_d a model of `SparseLinearAlgebraWithFactorTraits_d` for
 ///         the symmetric indefinite Newton systems (a few negative eigenvalues: 3 on the input
-///         level of armadillo_loop1 near its solution, by the signs of the LDLT pivots); `%Default` is
-///         `Eigen_pattern_reusing_solver_traits<Eigen::SimplicialLDLT<...>>`, which skips the
-///         symbolic analysis when a matrix has the pattern of the one before
+///         level of armadillo_loop1 near its solution, by the signs of the LDLT pivots);
+///         `%Default` is `Eigen_pattern_reusing_solver_traits<Eigen::SimplicialLDLT<...>>`,
+///         which skips the symbolic analysis when a matrix has the pattern of the one before
 ///
 /// \cgalModels `SphericalNonlinearSolver`
 template <typename SparseLinearAlgebraTraits_d = CGAL::Default>
