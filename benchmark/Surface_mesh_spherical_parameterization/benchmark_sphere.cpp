@@ -3,7 +3,7 @@
 // with --single), so that peak memory is per run.
 //
 //   benchmark_sphere [--weights tutte,inverse-length,...] [--solver multilevel|relaxation-newton]
-//                    [--backend ldlt,lu,cholmod,umfpack] [--inverse-iterations K] [--max-seconds S]
+//                    [--backend block-ldlt,ldlt,lu,cholmod,umfpack] [--inverse-iterations K] [--max-seconds S]
 //                    [--loop N] [MESH ...]
 //
 // --backend compares the sparse linear solvers of the Newton steps (CHOLMOD and UMFPACK only
@@ -18,6 +18,7 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/surface_mesh_spherical_parameterization.h>
 
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
 #ifdef SMSP_HAS_SUITESPARSE
 #include <Eigen/CholmodSupport>
@@ -91,8 +92,9 @@ SMSP::Parameterization_result with_solver(const std::string& solver, const std::
   }
   if(backend == "umfpack") return pick(Traits<Eigen::UmfPackLU<Sparse> >());
 #endif
-  if(backend != "ldlt") throw std::runtime_error("backend " + backend + " not available in this build");
-  return pick(Traits<Eigen::SimplicialLDLT<Sparse> >());
+  if(backend == "ldlt") return pick(Traits<Eigen::SimplicialLDLT<Sparse> >());
+  if(backend != "block-ldlt") throw std::runtime_error("backend " + backend + " not available in this build");
+  return pick(Traits<SMSP::Block_LDLT>());
 }
 
 // One run, in this process; prints one JSON line.
@@ -187,7 +189,7 @@ void print_row(const json& r)
 int main(int argc, char** argv)
 {
   std::string weights_list = "tutte,inverse-length,authalic,cotangent", single_file, solver = "multilevel",
-              backends_list = "ldlt";
+              backends_list = "block-ldlt";
   double max_seconds = 600;
   int loops = 0;
   std::size_t inverse_iterations = 0;
@@ -196,7 +198,7 @@ int main(int argc, char** argv)
   options.add_options()("help,h", "print this help")
     ("weights", po::value<std::string>(&weights_list), "comma-separated weight types")
     ("solver", po::value<std::string>(&solver), "multilevel | relaxation-newton")
-    ("backend", po::value<std::string>(&backends_list), "comma-separated linear solvers: ldlt, lu"
+    ("backend", po::value<std::string>(&backends_list), "comma-separated linear solvers: block-ldlt, ldlt, lu"
 #ifdef SMSP_HAS_SUITESPARSE
      ", cholmod, umfpack"
 #endif

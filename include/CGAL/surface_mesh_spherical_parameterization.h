@@ -10,6 +10,7 @@
 /// \file CGAL/surface_mesh_spherical_parameterization.h
 /// Includes every public header of the package.
 
+#include <CGAL/Surface_mesh_spherical_parameterization/Block_LDLT.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Eigen_pattern_reusing_solver_traits.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Error_code.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/IO/read_triangle_mesh.h>

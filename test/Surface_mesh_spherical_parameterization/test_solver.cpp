@@ -9,9 +9,13 @@
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 
+#include <Eigen/LU>
+#include <Eigen/SparseCholesky>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <random>
 
 namespace SMSP = CGAL::Surface_mesh_spherical_parameterization;
 
@@ -170,6 +174,89 @@ static void test_mobius_step(const std::string& file)
   SMSP_CHECK(std::abs(mobius_slope - plain_slope) <= 1e-4 * std::abs(plain_slope), file << ": same slope");
 }
 
+// Block_LDLT solves symmetric indefinite systems laid out like the Newton systems (pairs of
+// columns of one pattern, single columns between them) as a dense LU does, takes 2x2 pivots
+// where a scalar LDLT meets a zero one, and reports a singular matrix.
+static void test_block_ldlt()
+{
+  typedef Eigen::SparseMatrix<double> Sparse;
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  double worst = 0;
+  for(int n : {1, 2, 3, 8, 41, 120})  // vertices of a random graph, the vertex k % 7 == 3 with one unknown
+  {
+    std::vector<int> first(n), size(n);
+    int m = 0;
+    for(int v = 0; v < n; ++v)
+    {
+      first[v] = m;
+      size[v] = v % 7 == 3 ? 1 : 2;
+      m += size[v];
+    }
+    std::vector<Eigen::Triplet<double> > entries;
+    auto couple = [&](int u, int v, double scale) {
+      for(int p = 0; p < size[u]; ++p)
+        for(int q = 0; q < size[v]; ++q)
+        {
+          const double value = scale * uniform(random);
+          entries.emplace_back(first[u] + p, first[v] + q, value);
+          if(u != v) entries.emplace_back(first[v] + q, first[u] + p, value);
+        }
+    };
+    for(int v = 0; v < n; ++v)
+    {
+      couple(v, v, 1);
+      for(int e = 0; e < 3 && n > 1; ++e)
+      {
+        const int u = int(random() % n);
+        if(u != v) couple(u, v, 0.5);
+      }
+    }
+    Sparse A(m, m);
+    A.setFromTriplets(entries.begin(), entries.end());
+    const Sparse At = A.transpose();
+    A = Sparse(A + At);  // symmetric, indefinite
+    const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(m, -1, 2);
+    SMSP::Block_LDLT ldlt;
+    ldlt.analyzePattern(A);
+    ldlt.factorize(A);
+    SMSP_CHECK(ldlt.info() == Eigen::Success, "Block_LDLT: " << m << " unknowns factored");
+    const Eigen::VectorXd x = ldlt.solve(b);
+    const Eigen::VectorXd y = Eigen::MatrixXd(A).partialPivLu().solve(b);
+    worst = (std::max)(worst, (x - y).norm() / y.norm());
+    SMSP_CHECK((x - y).norm() <= 1e-9 * y.norm(), "Block_LDLT: " << m << " unknowns, relative difference to LU "
+                                                                   << (x - y).norm() / y.norm());
+    // Refactoring other values of the same pattern.
+    Sparse B = A;
+    B.coeffs() *= 2;
+    ldlt.factorize(B);
+    SMSP_CHECK(ldlt.info() == Eigen::Success && (ldlt.solve(b) - 0.5 * y).norm() <= 1e-9 * y.norm(),
+               "Block_LDLT: " << m << " unknowns, refactored");
+  }
+  std::cout << "Block_LDLT: largest relative difference to dense LU " << worst << std::endl;
+
+  // [[0 1] [1 0]]: the 2x2 pivot, where a scalar LDLT divides by 0.
+  Sparse swap(2, 2);
+  swap.insert(0, 1) = 1;
+  swap.insert(1, 0) = 1;
+  SMSP::Block_LDLT ldlt;
+  ldlt.analyzePattern(swap);
+  ldlt.factorize(swap);
+  const Eigen::VectorXd x = ldlt.info() == Eigen::Success ? ldlt.solve(Eigen::Vector2d(3, 5)) : Eigen::VectorXd();
+  SMSP_CHECK(x.size() == 2 && x[0] == 5 && x[1] == 3, "Block_LDLT: a zero diagonal with a 2x2 pivot");
+  Eigen::SimplicialLDLT<Sparse> scalar(swap);
+  SMSP_CHECK(scalar.info() != Eigen::Success, "Block_LDLT: SimplicialLDLT fails on it");
+
+  // A singular matrix: two equal rows.
+  Sparse singular(4, 4);
+  for(int i = 0; i < 4; ++i)
+    for(int j = 0; j < 4; ++j)
+      if(i / 2 == j / 2 || (i >= 2 && j >= 2)) singular.insert(i, j) = (i >= 2 && j >= 2) ? 1. : (i == j ? 2. : 0.);
+  ldlt.analyzePattern(singular);
+  ldlt.factorize(singular);
+  SMSP_CHECK(ldlt.info() == Eigen::NumericalIssue, "Block_LDLT: a singular matrix is reported");
+}
+
 // Eigen_pattern_reusing_solver_traits: it analyzes only when the pattern changes, copies share
 // its analysis, and it gives the solutions of CGAL::Eigen_solver_traits.
 static void test_pattern_reuse()
@@ -220,9 +307,9 @@ static void test_pattern_reuse()
 
   // In the multilevel solve, consecutive Newton matrices often share a pattern (the gauge
   // vertex b and the frozen vertices change it).
-  Traits newton;
+  SMSP::Multilevel_solver<>::Linear_solver newton;
   const SMSP::Parameterization_result r =
-    run("data/spot.off", SMSP::Weight_type::TUTTE, SMSP::Multilevel_solver<Traits>(SMSP::Solver_options(), newton));
+    run("data/spot.off", SMSP::Weight_type::TUTTE, SMSP::Multilevel_solver<>(SMSP::Solver_options(), newton));
   std::cout << "pattern reuse on spot: " << newton.number_of_analyses() << " analyses, "
             << newton.number_of_factorizations() << " factorizations" << std::endl;
   SMSP_CHECK(r.is_valid() && newton.number_of_analyses() < newton.number_of_factorizations(),
@@ -233,6 +320,7 @@ static void test_pattern_reuse()
 
 int main()
 {
+  test_block_ldlt();
   test_pattern_reuse();
 
   test_mobius_step("data/dragknob.off");

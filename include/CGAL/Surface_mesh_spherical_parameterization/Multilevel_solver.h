@@ -8,6 +8,7 @@
 
 /// \file Multilevel_solver.h
 
+#include <CGAL/Surface_mesh_spherical_parameterization/Block_LDLT.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Eigen_pattern_reusing_solver_traits.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Relaxation_Newton_solver.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Solver_report.h>
@@ -18,7 +19,6 @@
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/tangent_newton.h>
 
 #include <CGAL/Default.h>
-#include <Eigen/SparseCholesky>
 
 #include <algorithm>
 #include <chrono>
@@ -67,8 +67,8 @@ namespace Surface_mesh_spherical_parameterization {
 /// \tparam SparseLinearAlgebraTraits_d a model of `SparseLinearAlgebraWithFactorTraits_d` for
 ///         the symmetric indefinite Newton systems (a few negative eigenvalues: 3 on the input
 ///         level of armadillo_loop1 near its solution, by the signs of the LDLT pivots);
-///         `%Default` is `Eigen_pattern_reusing_solver_traits<Eigen::SimplicialLDLT<...>>`,
-///         which skips the symbolic analysis when a matrix has the pattern of the one before
+///         `%Default` is `Eigen_pattern_reusing_solver_traits<Block_LDLT>`, which skips the
+///         symbolic analysis when a matrix has the pattern of the one before
 ///
 /// \cgalModels `SphericalNonlinearSolver`
 template <typename SparseLinearAlgebraTraits_d = CGAL::Default>
@@ -78,7 +78,7 @@ public:
 #ifndef DOXYGEN_RUNNING
   typedef typename CGAL::Default::Get<
     SparseLinearAlgebraTraits_d,
-    Eigen_pattern_reusing_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType> > >::type
+    Eigen_pattern_reusing_solver_traits<Block_LDLT> >::type
     Linear_solver;
 #else
   /// the sparse linear solver

@@ -8,6 +8,7 @@
 
 /// \file Relaxation_Newton_solver.h
 
+#include <CGAL/Surface_mesh_spherical_parameterization/Block_LDLT.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Eigen_pattern_reusing_solver_traits.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Solver_report.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/Spherical_system.h>
@@ -15,7 +16,6 @@
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/tangent_newton.h>
 
 #include <CGAL/Default.h>
-#include <Eigen/SparseLU>
 
 #include <algorithm>
 #include <cmath>
@@ -46,8 +46,8 @@ namespace Surface_mesh_spherical_parameterization {
 ///
 /// \tparam SparseLinearAlgebraTraits_d a model of `SparseLinearAlgebraWithFactorTraits_d` for
 ///         the symmetric indefinite Newton systems; `%Default` is
-///         `Eigen_pattern_reusing_solver_traits<Eigen::SparseLU<...>>`, which skips the
-///         symbolic analysis when a matrix has the pattern of the one before
+///         `Eigen_pattern_reusing_solver_traits<Block_LDLT>`, which skips the symbolic analysis
+///         when a matrix has the pattern of the one before
 ///
 /// \cgalModels `SphericalNonlinearSolver`
 template <typename SparseLinearAlgebraTraits_d = CGAL::Default>
@@ -57,8 +57,7 @@ public:
 #ifndef DOXYGEN_RUNNING
   typedef typename CGAL::Default::Get<
     SparseLinearAlgebraTraits_d,
-    Eigen_pattern_reusing_solver_traits<Eigen::SparseLU<CGAL::Eigen_sparse_matrix<double>::EigenType,
-                                                        Eigen::COLAMDOrdering<int> > > >::type Linear_solver;
+    Eigen_pattern_reusing_solver_traits<Block_LDLT> >::type Linear_solver;
 #else
   /// the sparse linear solver
   typedef SparseLinearAlgebraTraits_d Linear_solver;

@@ -1,0 +1,314 @@
+// Copyright (c) 2026 The Surface_mesh_spherical_parameterization authors.
+// This file is part of Surface_mesh_spherical_parameterization, a CGAL-style package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : Surface_mesh_spherical_parameterization developers
+
+#ifndef CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_BLOCK_LDLT_H
+#define CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_BLOCK_LDLT_H
+
+/// \file Block_LDLT.h
+
+#include <Eigen/Core>
+#include <Eigen/OrderingMethods>
+#include <Eigen/SparseCore>
+#include <Eigen/StdVector>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_spherical_parameterization {
+
+/// \ingroup PkgSphericalParameterizationSolvers
+/// \brief a sparse \f$ L D L^T \f$ factorization of a symmetric matrix on 2x2 blocks, with the
+/// interface of Eigen's sparse direct solvers (`analyzePattern()`, `factorize()`, `info()`,
+/// `solve()`), for `Eigen_pattern_reusing_solver_traits`.
+///
+/// The analysis pairs each column with the next one when both have the same pattern (the two
+/// tangent unknowns of a vertex in the Newton systems); a column left single is padded with an
+/// unknown of its own (diagonal 1, no coupling). The blocks are ordered by Eigen's approximate
+/// minimum degree ordering, and factored row by row as in `Eigen::SimplicialLDLT`, with 2x2
+/// blocks in place of numbers and 2x2 pivots: a quarter of the index work and of the ordering
+/// graph for the same arithmetic. No pivoting: the factorization fails (`Eigen::NumericalIssue`)
+/// on a singular or non-finite pivot block. The lower triangle of the matrix is read.
+class Block_LDLT
+{
+public:
+  /// the sparse matrix type
+  typedef Eigen::SparseMatrix<double> Matrix;
+
+  /// computes the pairing of the columns, the ordering and the structure of the factor.
+  void analyzePattern(const Matrix& matrix)
+  {
+    const Matrix& A = compressed(matrix);
+    m_info = Eigen::Success;
+    pair_columns(A);
+    order_blocks(A);
+    map_entries(A);
+    symbolic();
+  }
+
+  /// computes the factor of `A`, which has the pattern last given to `analyzePattern()`.
+  void factorize(const Matrix& matrix)
+  {
+    const Matrix& A = compressed(matrix);
+    const Index nb = static_cast<Index>(m_first.size());
+    std::fill(m_values.begin(), m_values.end(), 0.);
+    for(Index k = 0; k < nb; ++k)
+      if(m_second[m_old_block[k]] < 0) m_values[4 * (m_upper_rows.size() + k) + 3] = 1;  // the padding unknown
+    const double* v = A.valuePtr();
+    for(std::size_t q = 0; q < m_target.size(); ++q)
+    {
+      if(m_target[q][0] >= 0) m_values[m_target[q][0]] = v[q];
+      if(m_target[q][1] >= 0) m_values[m_target[q][1]] = v[q];
+    }
+    m_info = numeric() ? Eigen::Success : Eigen::NumericalIssue;
+  }
+
+  /// `Eigen::Success` if the last analysis and factorization succeeded.
+  Eigen::ComputationInfo info() const { return m_info; }
+
+  /// solves `A x = b` with the last factored matrix.
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const
+  {
+    const Index nb = static_cast<Index>(m_first.size());
+    Blocks_2 c(nb);
+    for(Index k = 0; k < nb; ++k)
+    {
+      const Index J = m_old_block[k];
+      c[k] = Eigen::Vector2d(b[m_first[J]], m_second[J] >= 0 ? b[m_second[J]] : 0.);
+    }
+    for(Index j = 0; j < nb; ++j)
+      for(Index p = m_col_start[j]; p < m_col_start[j] + m_col_count[j]; ++p) c[m_row[p]] -= m_factor[p] * c[j];
+    for(Index j = 0; j < nb; ++j) c[j] = m_pivot_inverse[j] * c[j];
+    for(Index j = nb; j-- > 0;)
+      for(Index p = m_col_start[j]; p < m_col_start[j] + m_col_count[j]; ++p)
+        c[j] -= m_factor[p].transpose() * c[m_row[p]];
+    Eigen::VectorXd x(b.size());
+    for(Index k = 0; k < nb; ++k)
+    {
+      const Index J = m_old_block[k];
+      x[m_first[J]] = c[k][0];
+      if(m_second[J] >= 0) x[m_second[J]] = c[k][1];
+    }
+    return x;
+  }
+
+private:
+  typedef Eigen::Index Index;
+  typedef std::vector<Eigen::Matrix2d, Eigen::aligned_allocator<Eigen::Matrix2d> > Blocks;
+  typedef std::vector<Eigen::Vector2d, Eigen::aligned_allocator<Eigen::Vector2d> > Blocks_2;
+
+  // A itself if its storage is compressed (CGAL::Eigen_sparse_matrix gives such), else a
+  // compressed copy: the entries are addressed by their index in the compressed arrays.
+  const Matrix& compressed(const Matrix& A)
+  {
+    if(A.isCompressed()) return A;
+    m_compressed = A;
+    m_compressed.makeCompressed();
+    return m_compressed;
+  }
+
+  // Block J holds the columns m_first[J] and m_second[J] (-1: padding); m_block[c] is the
+  // block of column c and m_slot[c] its place (0 or 1) in it.
+  void pair_columns(const Matrix& A)
+  {
+    const Index m = A.cols();
+    m_first.clear();
+    m_second.clear();
+    m_block.assign(m, 0);
+    m_slot.assign(m, 0);
+    const int* outer = A.outerIndexPtr();
+    const int* inner = A.innerIndexPtr();
+    // The sorted patterns of columns c and d agree outside the rows c and d.
+    auto same_pattern = [&](Index c, Index d) {
+      Index p = outer[c], q = outer[d];
+      const Index pe = outer[c + 1], qe = outer[d + 1];
+      for(;;)
+      {
+        while(p < pe && (inner[p] == c || inner[p] == d)) ++p;
+        while(q < qe && (inner[q] == c || inner[q] == d)) ++q;
+        if(p == pe || q == qe) return p == pe && q == qe;
+        if(inner[p] != inner[q]) return false;
+        ++p;
+        ++q;
+      }
+    };
+    for(Index c = 0; c < m; ++c)
+    {
+      m_block[c] = static_cast<Index>(m_first.size());
+      m_first.push_back(c);
+      if(c + 1 < m && same_pattern(c, c + 1))
+      {
+        m_second.push_back(c + 1);
+        m_block[c + 1] = m_block[c];
+        m_slot[c + 1] = 1;
+        ++c;
+      }
+      else
+        m_second.push_back(-1);
+    }
+  }
+
+  // The approximate minimum degree ordering of the block graph: block J is the m_new_block[J]-th.
+  void order_blocks(const Matrix& A)
+  {
+    const Index nb = static_cast<Index>(m_first.size());
+    std::vector<Eigen::Triplet<double> > entries;
+    entries.reserve(A.nonZeros() / 2);
+    for(Index c = 0; c < A.cols(); ++c)
+      for(Matrix::InnerIterator it(A, c); it; ++it)
+        entries.emplace_back(m_block[it.row()], m_block[c], 1.);  // with the diagonal: AMD needs it
+    Matrix G(nb, nb);
+    G.setFromTriplets(entries.begin(), entries.end());
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> inverse;
+    Eigen::AMDOrdering<int>()(G, inverse);
+    m_old_block.assign(inverse.indices().data(), inverse.indices().data() + nb);
+    m_new_block.assign(nb, 0);
+    for(Index k = 0; k < nb; ++k) m_new_block[m_old_block[k]] = k;
+  }
+
+  // The strict upper blocks of the ordered matrix, by columns (m_upper_start, m_upper_rows),
+  // and for every stored entry of the lower triangle of A the places in m_values (upper
+  // blocks, then the diagonal blocks, 4 numbers each, column-major) that receive it.
+  void map_entries(const Matrix& A)
+  {
+    const Index nb = static_cast<Index>(m_first.size());
+    const int* outer = A.outerIndexPtr();
+    const int* inner = A.innerIndexPtr();
+    // The entries of the lower triangle (index in A, row, column), bucketed by the later of
+    // their two blocks in the ordering, which is the column of their upper block.
+    std::vector<Index> start(nb + 1, 0);
+    for(Index c = 0; c < A.cols(); ++c)
+      for(Index q = outer[c]; q < outer[c + 1]; ++q)
+        if(inner[q] >= c) ++start[1 + (std::max)(m_new_block[m_block[inner[q]]], m_new_block[m_block[c]])];
+    for(Index j = 0; j < nb; ++j) start[j + 1] += start[j];
+    std::vector<std::array<Index, 3> > bucket(start[nb]);
+    std::vector<Index> fill(start.begin(), start.end() - 1);
+    for(Index c = 0; c < A.cols(); ++c)
+      for(Index q = outer[c]; q < outer[c + 1]; ++q)
+        if(inner[q] >= c)
+          bucket[fill[(std::max)(m_new_block[m_block[inner[q]]], m_new_block[m_block[c]])]++] = {q, inner[q], c};
+    m_upper_start.assign(nb + 1, 0);
+    m_upper_rows.clear();
+    m_target.assign(A.nonZeros(), {-1, -1});
+    std::vector<Index> seen(nb, -1), position(nb);  // position of upper block (i, j) in column j
+    for(Index j = 0; j < nb; ++j)
+    {
+      for(Index e = start[j]; e < start[j + 1]; ++e)
+      {
+        const Index q = bucket[e][0], r = bucket[e][1], c = bucket[e][2];
+        const Index i = (std::min)(m_new_block[m_block[r]], m_new_block[m_block[c]]);
+        if(i == j)
+        {
+          m_target[q][0] = -2 - (m_slot[r] + 2 * m_slot[c]);  // resolved below
+          if(r != c) m_target[q][1] = -2 - (m_slot[c] + 2 * m_slot[r]);
+          continue;
+        }
+        if(seen[i] != j)
+        {
+          seen[i] = j;
+          position[i] = static_cast<Index>(m_upper_rows.size());
+          m_upper_rows.push_back(i);
+        }
+        const bool row_first = m_new_block[m_block[r]] == i;  // the upper block (i, j) holds (r, c)
+        m_target[q][0] = 4 * position[i] + (row_first ? m_slot[r] + 2 * m_slot[c] : m_slot[c] + 2 * m_slot[r]);
+      }
+      m_upper_start[j + 1] = static_cast<Index>(m_upper_rows.size());
+    }
+    // Diagonal blocks follow the upper blocks in m_values.
+    const Index diagonal = static_cast<Index>(m_upper_rows.size());
+    for(Index j = 0; j < nb; ++j)
+      for(Index e = start[j]; e < start[j + 1]; ++e)
+        for(Index& t : m_target[bucket[e][0]])
+          if(t <= -2) t = 4 * (diagonal + j) + (-2 - t);
+    m_values.assign(4 * (diagonal + nb), 0.);
+  }
+
+  // Elimination tree and column counts of the factor (as in Eigen's SimplicialCholesky).
+  void symbolic()
+  {
+    const Index nb = static_cast<Index>(m_first.size());
+    m_parent.assign(nb, -1);
+    m_col_count.assign(nb, 0);
+    std::vector<Index> tag(nb);
+    for(Index k = 0; k < nb; ++k)
+    {
+      tag[k] = k;
+      for(Index p = m_upper_start[k]; p < m_upper_start[k + 1]; ++p)
+        for(Index i = m_upper_rows[p]; tag[i] != k; i = m_parent[i])
+        {
+          if(m_parent[i] == -1) m_parent[i] = k;
+          ++m_col_count[i];
+          tag[i] = k;
+        }
+    }
+    m_col_start.assign(nb + 1, 0);
+    for(Index k = 0; k < nb; ++k) m_col_start[k + 1] = m_col_start[k] + m_col_count[k];
+    m_row.resize(m_col_start[nb]);
+    m_factor.resize(m_col_start[nb]);
+    m_pivot_inverse.resize(nb);
+  }
+
+  // Row k of the factor from the rows above it, for k = 0..nb-1.
+  bool numeric()
+  {
+    const Index nb = static_cast<Index>(m_first.size());
+    const Index diagonal = static_cast<Index>(m_upper_rows.size());
+    Blocks y(nb, Eigen::Matrix2d::Zero());
+    std::vector<Index> tag(nb), pattern(nb);
+    std::fill(m_col_count.begin(), m_col_count.end(), 0);
+    for(Index k = 0; k < nb; ++k)
+    {
+      Index top = nb;
+      tag[k] = k;
+      for(Index p = m_upper_start[k]; p < m_upper_start[k + 1]; ++p)
+      {
+        Index i = m_upper_rows[p];
+        y[i] = Eigen::Map<const Eigen::Matrix2d>(&m_values[4 * p]);
+        Index len = 0;
+        for(; tag[i] != k; i = m_parent[i])
+        {
+          pattern[len++] = i;
+          tag[i] = k;
+        }
+        while(len > 0) pattern[--top] = pattern[--len];
+      }
+      Eigen::Matrix2d d = Eigen::Map<const Eigen::Matrix2d>(&m_values[4 * (diagonal + k)]);
+      for(; top < nb; ++top)
+      {
+        const Index i = pattern[top];
+        const Eigen::Matrix2d yi = y[i];
+        y[i].setZero();
+        const Index end = m_col_start[i] + m_col_count[i];
+        for(Index p = m_col_start[i]; p < end; ++p) y[m_row[p]].noalias() -= m_factor[p] * yi;
+        const Eigen::Matrix2d l = yi.transpose() * m_pivot_inverse[i];
+        d.noalias() -= l * yi;
+        m_row[end] = k;
+        m_factor[end] = l;
+        ++m_col_count[i];
+      }
+      d = 0.5 * (d + d.transpose()).eval();
+      const double det = d(0, 0) * d(1, 1) - d(0, 1) * d(1, 0);
+      if(!(std::isfinite(det) && det != 0)) return false;
+      m_pivot_inverse[k] << d(1, 1) / det, -d(0, 1) / det, -d(1, 0) / det, d(0, 0) / det;
+    }
+    return true;
+  }
+
+  Eigen::ComputationInfo m_info = Eigen::InvalidInput;
+  Matrix m_compressed;
+  std::vector<Index> m_first, m_second, m_block, m_slot, m_old_block, m_new_block;
+  std::vector<Index> m_upper_start, m_upper_rows;
+  std::vector<std::array<Index, 2> > m_target;
+  std::vector<double> m_values;
+  std::vector<Index> m_parent, m_col_count, m_col_start, m_row;
+  Blocks m_factor, m_pivot_inverse;
+};
+
+} // namespace Surface_mesh_spherical_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_BLOCK_LDLT_H
