@@ -226,6 +226,13 @@ static void test_block_ldlt()
     worst = (std::max)(worst, (x - y).norm() / y.norm());
     SMSP_CHECK((x - y).norm() <= 1e-9 * y.norm(), "Block_LDLT: " << m << " unknowns, relative difference to LU "
                                                                    << (x - y).norm() / y.norm());
+    // Only the lower triangle stored, as CGAL::Eigen_sparse_matrix does for symmetric matrices.
+    const Sparse lower = A.triangularView<Eigen::Lower>();
+    SMSP::Block_LDLT from_lower;
+    from_lower.analyzePattern(lower);
+    from_lower.factorize(lower);
+    SMSP_CHECK(from_lower.info() == Eigen::Success && (from_lower.solve(b) - y).norm() <= 1e-9 * y.norm(),
+               "Block_LDLT: " << m << " unknowns, lower triangle only");
     // Refactoring other values of the same pattern.
     Sparse B = A;
     B.coeffs() *= 2;

@@ -45,9 +45,15 @@ public:
     const Matrix& A = compressed(matrix);
     m_info = Eigen::Success;
     pair_columns(A);
-    order_blocks(A);
+    // The ordering and the structure of the factor depend only on the graph of the blocks,
+    // which the Newton systems of one level share while their gauge vertex changes.
+    if(block_graph(A))
+    {
+      order_blocks();
+      upper_structure();
+      symbolic();
+    }
     map_entries(A);
-    symbolic();
   }
 
   /// computes the factor of `A`, which has the pattern last given to `analyzePattern()`.
@@ -152,17 +158,53 @@ private:
     }
   }
 
-  // The approximate minimum degree ordering of the block graph: block J is the m_new_block[J]-th.
-  void order_blocks(const Matrix& A)
+  // The graph of the blocks (m_graph_start, m_graph_rows: sorted columns, with the diagonal),
+  // symmetric whichever triangles A stores; returns true if it differs from the one before.
+  bool block_graph(const Matrix& A)
   {
     const Index nb = static_cast<Index>(m_first.size());
-    std::vector<Eigen::Triplet<double> > entries;
-    entries.reserve(A.nonZeros() / 2);
-    for(Index c = 0; c < A.cols(); ++c)
-      for(Matrix::InnerIterator it(A, c); it; ++it)
-        entries.emplace_back(m_block[it.row()], m_block[c], 1.);  // with the diagonal: AMD needs it
+    std::vector<Index> start(nb + 1, 0), rows;
+    auto for_each_pair = [&](auto f) {
+      for(Index J = 0; J < nb; ++J) f(J, J);
+      for(Index c = 0; c < A.cols(); ++c)
+        for(Matrix::InnerIterator it(A, c); it; ++it)
+          if(m_block[it.row()] != m_block[c])
+          {
+            f(m_block[it.row()], m_block[c]);
+            f(m_block[c], m_block[it.row()]);
+          }
+    };
+    for_each_pair([&](Index, Index J) { ++start[J + 1]; });
+    for(Index J = 0; J < nb; ++J) start[J + 1] += start[J];
+    rows.resize(start[nb]);
+    std::vector<Index> fill(start.begin(), start.end() - 1);
+    for_each_pair([&](Index I, Index J) { rows[fill[J]++] = I; });
+    Index kept = 0;  // each column sorted, duplicates removed
+    for(Index J = 0; J < nb; ++J)
+    {
+      const auto first = rows.begin() + start[J];
+      std::sort(first, rows.begin() + start[J + 1]);
+      const auto last = std::unique(first, rows.begin() + start[J + 1]);
+      start[J] = kept;
+      kept = static_cast<Index>(std::copy(first, last, rows.begin() + kept) - rows.begin());
+    }
+    start[nb] = kept;
+    rows.resize(kept);
+    if(start == m_graph_start && rows == m_graph_rows) return false;
+    m_graph_start.swap(start);
+    m_graph_rows.swap(rows);
+    return true;
+  }
+
+  // The approximate minimum degree ordering of the block graph: block J is the m_new_block[J]-th.
+  void order_blocks()
+  {
+    const Index nb = static_cast<Index>(m_first.size());
     Matrix G(nb, nb);
-    G.setFromTriplets(entries.begin(), entries.end());
+    G.resizeNonZeros(static_cast<Index>(m_graph_rows.size()));
+    std::copy(m_graph_start.begin(), m_graph_start.end(), G.outerIndexPtr());
+    std::copy(m_graph_rows.begin(), m_graph_rows.end(), G.innerIndexPtr());
+    std::fill(G.valuePtr(), G.valuePtr() + G.nonZeros(), 1.);
     Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> inverse;
     Eigen::AMDOrdering<int>()(G, inverse);
     m_old_block.assign(inverse.indices().data(), inverse.indices().data() + nb);
@@ -170,61 +212,54 @@ private:
     for(Index k = 0; k < nb; ++k) m_new_block[m_old_block[k]] = k;
   }
 
-  // The strict upper blocks of the ordered matrix, by columns (m_upper_start, m_upper_rows),
-  // and for every stored entry of the lower triangle of A the places in m_values (upper
-  // blocks, then the diagonal blocks, 4 numbers each, column-major) that receive it.
-  void map_entries(const Matrix& A)
+  // The strict upper blocks of the ordered matrix, by columns (m_upper_start, m_upper_rows,
+  // sorted).
+  void upper_structure()
   {
     const Index nb = static_cast<Index>(m_first.size());
-    const int* outer = A.outerIndexPtr();
-    const int* inner = A.innerIndexPtr();
-    // The entries of the lower triangle (index in A, row, column), bucketed by the later of
-    // their two blocks in the ordering, which is the column of their upper block.
-    std::vector<Index> start(nb + 1, 0);
-    for(Index c = 0; c < A.cols(); ++c)
-      for(Index q = outer[c]; q < outer[c + 1]; ++q)
-        if(inner[q] >= c) ++start[1 + (std::max)(m_new_block[m_block[inner[q]]], m_new_block[m_block[c]])];
-    for(Index j = 0; j < nb; ++j) start[j + 1] += start[j];
-    std::vector<std::array<Index, 3> > bucket(start[nb]);
-    std::vector<Index> fill(start.begin(), start.end() - 1);
-    for(Index c = 0; c < A.cols(); ++c)
-      for(Index q = outer[c]; q < outer[c + 1]; ++q)
-        if(inner[q] >= c)
-          bucket[fill[(std::max)(m_new_block[m_block[inner[q]]], m_new_block[m_block[c]])]++] = {q, inner[q], c};
     m_upper_start.assign(nb + 1, 0);
     m_upper_rows.clear();
-    m_target.assign(A.nonZeros(), {-1, -1});
-    std::vector<Index> seen(nb, -1), position(nb);  // position of upper block (i, j) in column j
     for(Index j = 0; j < nb; ++j)
     {
-      for(Index e = start[j]; e < start[j + 1]; ++e)
+      const Index J = m_old_block[j];
+      for(Index p = m_graph_start[J]; p < m_graph_start[J + 1]; ++p)
+        if(m_new_block[m_graph_rows[p]] < j) m_upper_rows.push_back(m_new_block[m_graph_rows[p]]);
+      m_upper_start[j + 1] = static_cast<Index>(m_upper_rows.size());
+      std::sort(m_upper_rows.begin() + m_upper_start[j], m_upper_rows.end());  // for map_entries()
+    }
+    m_values.assign(4 * (m_upper_rows.size() + nb), 0.);
+  }
+
+  // For every stored entry of the lower triangle of A, the places in m_values (upper blocks,
+  // then the diagonal blocks, 4 numbers each, column-major) that receive it.
+  void map_entries(const Matrix& A)
+  {
+    const Index diagonal = static_cast<Index>(m_upper_rows.size());
+    const int* outer = A.outerIndexPtr();
+    const int* inner = A.innerIndexPtr();
+    m_target.assign(A.nonZeros(), {-1, -1});
+    for(Index c = 0; c < A.cols(); ++c)
+    {
+      const Index jc = m_new_block[m_block[c]];
+      for(Index q = outer[c]; q < outer[c + 1]; ++q)
       {
-        const Index q = bucket[e][0], r = bucket[e][1], c = bucket[e][2];
-        const Index i = (std::min)(m_new_block[m_block[r]], m_new_block[m_block[c]]);
-        if(i == j)
+        const Index r = inner[q];
+        if(r < c) continue;  // the lower triangle is read
+        const Index ir = m_new_block[m_block[r]];
+        const Index along_r = m_slot[r] + 2 * m_slot[c], along_c = m_slot[c] + 2 * m_slot[r];
+        if(ir == jc)
         {
-          m_target[q][0] = -2 - (m_slot[r] + 2 * m_slot[c]);  // resolved below
-          if(r != c) m_target[q][1] = -2 - (m_slot[c] + 2 * m_slot[r]);
+          m_target[q][0] = 4 * (diagonal + jc) + along_r;
+          if(r != c) m_target[q][1] = 4 * (diagonal + jc) + along_c;
           continue;
         }
-        if(seen[i] != j)
-        {
-          seen[i] = j;
-          position[i] = static_cast<Index>(m_upper_rows.size());
-          m_upper_rows.push_back(i);
-        }
-        const bool row_first = m_new_block[m_block[r]] == i;  // the upper block (i, j) holds (r, c)
-        m_target[q][0] = 4 * position[i] + (row_first ? m_slot[r] + 2 * m_slot[c] : m_slot[c] + 2 * m_slot[r]);
+        // The upper block (i, j) holds (r, c) if the block of r comes first, else (c, r).
+        const Index i = (std::min)(ir, jc), j = (std::max)(ir, jc);
+        const Index* rows = m_upper_rows.data();
+        const Index p = std::lower_bound(rows + m_upper_start[j], rows + m_upper_start[j + 1], i) - rows;
+        m_target[q][0] = 4 * p + (ir < jc ? along_r : along_c);
       }
-      m_upper_start[j + 1] = static_cast<Index>(m_upper_rows.size());
     }
-    // Diagonal blocks follow the upper blocks in m_values.
-    const Index diagonal = static_cast<Index>(m_upper_rows.size());
-    for(Index j = 0; j < nb; ++j)
-      for(Index e = start[j]; e < start[j + 1]; ++e)
-        for(Index& t : m_target[bucket[e][0]])
-          if(t <= -2) t = 4 * (diagonal + j) + (-2 - t);
-    m_values.assign(4 * (diagonal + nb), 0.);
   }
 
   // Elimination tree and column counts of the factor (as in Eigen's SimplicialCholesky).
@@ -301,7 +336,7 @@ private:
   Eigen::ComputationInfo m_info = Eigen::InvalidInput;
   Matrix m_compressed;
   std::vector<Index> m_first, m_second, m_block, m_slot, m_old_block, m_new_block;
-  std::vector<Index> m_upper_start, m_upper_rows;
+  std::vector<Index> m_graph_start, m_graph_rows, m_upper_start, m_upper_rows;
   std::vector<std::array<Index, 2> > m_target;
   std::vector<double> m_values;
   std::vector<Index> m_parent, m_col_count, m_col_start, m_row;
