@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <vector>
 
 namespace CGAL {
@@ -87,10 +88,10 @@ public:
       c[k] = Eigen::Vector2d(b[m_first[J]], m_second[J] >= 0 ? b[m_second[J]] : 0.);
     }
     for(Index j = 0; j < nb; ++j)
-      for(Index p = m_col_start[j]; p < m_col_start[j] + m_col_count[j]; ++p) c[m_row[p]] -= m_factor[p] * c[j];
+      for(Offset p = m_col_start[j]; p < m_col_start[j] + m_col_count[j]; ++p) c[m_row[p]] -= m_factor[p] * c[j];
     for(Index j = 0; j < nb; ++j) c[j] = m_pivot_inverse[j] * c[j];
     for(Index j = nb; j-- > 0;)
-      for(Index p = m_col_start[j]; p < m_col_start[j] + m_col_count[j]; ++p)
+      for(Offset p = m_col_start[j]; p < m_col_start[j] + m_col_count[j]; ++p)
         c[j] -= m_factor[p].transpose() * c[m_row[p]];
     Eigen::VectorXd x(b.size());
     for(Index k = 0; k < nb; ++k)
@@ -103,7 +104,8 @@ public:
   }
 
 private:
-  typedef Eigen::Index Index;
+  typedef int Index;            // of columns, blocks and entries, as in Eigen::SparseMatrix<double>
+  typedef std::ptrdiff_t Offset;  // of the blocks of the factor
   typedef std::vector<Eigen::Matrix2d, Eigen::aligned_allocator<Eigen::Matrix2d> > Blocks;
   typedef std::vector<Eigen::Vector2d, Eigen::aligned_allocator<Eigen::Vector2d> > Blocks_2;
 
@@ -121,7 +123,7 @@ private:
   // block of column c and m_slot[c] its place (0 or 1) in it.
   void pair_columns(const Matrix& A)
   {
-    const Index m = A.cols();
+    const Index m = static_cast<Index>(A.cols());
     m_first.clear();
     m_second.clear();
     m_block.assign(m, 0);
@@ -256,7 +258,7 @@ private:
         // The upper block (i, j) holds (r, c) if the block of r comes first, else (c, r).
         const Index i = (std::min)(ir, jc), j = (std::max)(ir, jc);
         const Index* rows = m_upper_rows.data();
-        const Index p = std::lower_bound(rows + m_upper_start[j], rows + m_upper_start[j + 1], i) - rows;
+        const Index p = static_cast<Index>(std::lower_bound(rows + m_upper_start[j], rows + m_upper_start[j + 1], i) - rows);
         m_target[q][0] = 4 * p + (ir < jc ? along_r : along_c);
       }
     }
@@ -317,8 +319,8 @@ private:
         const Index i = pattern[top];
         const Eigen::Matrix2d yi = y[i];
         y[i].setZero();
-        const Index end = m_col_start[i] + m_col_count[i];
-        for(Index p = m_col_start[i]; p < end; ++p) y[m_row[p]].noalias() -= m_factor[p] * yi;
+        const Offset end = m_col_start[i] + m_col_count[i];
+        for(Offset p = m_col_start[i]; p < end; ++p) y[m_row[p]].noalias() -= m_factor[p] * yi;
         const Eigen::Matrix2d l = yi.transpose() * m_pivot_inverse[i];
         d.noalias() -= l * yi;
         m_row[end] = k;
@@ -339,7 +341,8 @@ private:
   std::vector<Index> m_graph_start, m_graph_rows, m_upper_start, m_upper_rows;
   std::vector<std::array<Index, 2> > m_target;
   std::vector<double> m_values;
-  std::vector<Index> m_parent, m_col_count, m_col_start, m_row;
+  std::vector<Index> m_parent, m_col_count, m_row;
+  std::vector<Offset> m_col_start;
   Blocks m_factor, m_pivot_inverse;
 };
 

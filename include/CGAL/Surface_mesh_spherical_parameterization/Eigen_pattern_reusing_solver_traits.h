@@ -35,8 +35,8 @@ namespace Surface_mesh_spherical_parameterization {
 /// its analysis, as copies of `CGAL::Eigen_solver_traits` do.
 ///
 /// \tparam EigenSolverT an Eigen sparse direct solver with `analyzePattern()` and
-///         `factorize()`, such as `Eigen::SimplicialLDLT`, `Eigen::SparseLU` or the CHOLMOD and
-///         UMFPACK wrappers, on `Eigen::SparseMatrix<double>`
+///         `factorize()`, such as `Block_LDLT`, `Eigen::SimplicialLDLT`, `Eigen::SparseLU` or the
+///         CHOLMOD and UMFPACK wrappers, on `Eigen::SparseMatrix<double>`
 template <typename EigenSolverT = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > >
 class Eigen_pattern_reusing_solver_traits
 {

@@ -8,6 +8,8 @@
 
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/Spherical_system.h>
 
+#include <CGAL/Eigen_sparse_matrix.h>
+
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 
@@ -304,27 +306,53 @@ private:
                        const std::vector<Eigen::Vector3d>& t2, const std::vector<long>& id1,
                        const std::vector<long>& id2, double shift, Matrix& A, Vector& B)
   {
-    for(std::size_t i = 0; i < s.n; ++i)
-    {
-      const Eigen::Vector3d sum = neighbor_sum(s, x, i);
-      const double diag = x[i].dot(sum);  // d_i - alpha_i
-      const long r[2] = {id1[i], id2[i]};
-      const Eigen::Vector3d* ti[2] = {&t1[i], &t2[i]};
-      for(int p = 0; p < 2; ++p)
+    set_entries(A, [&](auto&& entry) {
+      for(std::size_t i = 0; i < s.n; ++i)
       {
-        if(r[p] < 0) continue;
-        B[r[p]] = ti[p]->dot(sum);
-        A.set_coef(r[p], r[p], diag + shift * s.degree[i], true);
-        for(std::size_t k = s.offset[i]; k < s.offset[i + 1]; ++k)
+        const Eigen::Vector3d sum = neighbor_sum(s, x, i);
+        const double diag = x[i].dot(sum);  // d_i - alpha_i
+        const long r[2] = {id1[i], id2[i]};
+        const Eigen::Vector3d* ti[2] = {&t1[i], &t2[i]};
+        for(int p = 0; p < 2; ++p)
         {
-          const std::size_t j = s.neighbor[k];
-          const long c[2] = {id1[j], id2[j]};
-          const Eigen::Vector3d* tj[2] = {&t1[j], &t2[j]};
-          for(int q = 0; q < 2; ++q)
-            if(c[q] >= 0) A.set_coef(r[p], c[q], -s.weight[k] * ti[p]->dot(*tj[q]), true);
+          if(r[p] < 0) continue;
+          B[r[p]] = ti[p]->dot(sum);
+          entry(r[p], r[p], diag + shift * s.degree[i]);
+          for(std::size_t k = s.offset[i]; k < s.offset[i + 1]; ++k)
+          {
+            const std::size_t j = s.neighbor[k];
+            const long c[2] = {id1[j], id2[j]};
+            const Eigen::Vector3d* tj[2] = {&t1[j], &t2[j]};
+            for(int q = 0; q < 2; ++q)
+              if(c[q] >= 0) entry(r[p], c[q], -s.weight[k] * ti[p]->dot(*tj[q]));
+          }
         }
       }
-    }
+    });
+  }
+
+  // Writes the entries that `for_each_entry(entry)` passes to `entry(row, column, value)`, each
+  // (row, column) once and rows in increasing order, with set_coef().
+  template <typename AnyMatrix, typename ForEachEntry>
+  static void set_entries(AnyMatrix& A, ForEachEntry for_each_entry)
+  {
+    for_each_entry([&](long r, long c, double v) { A.set_coef(r, c, v, true); });
+  }
+
+  // The same for CGAL::Eigen_sparse_matrix, written in place with every column reserved to its
+  // size (counted in a first pass): its set_coef() collects triplets in a vector reserved for
+  // one entry per row, which grows by copies to the 1.4 million entries of a Newton matrix of
+  // horse, and is then sorted into the matrix through a transposed copy. Same matrix.
+  template <typename ForEachEntry>
+  static void set_entries(CGAL::Eigen_sparse_matrix<double>& A, ForEachEntry for_each_entry)
+  {
+    typename CGAL::Eigen_sparse_matrix<double>::EigenType& M = A.eigen_object();
+    Eigen::VectorXi count = Eigen::VectorXi::Zero(M.cols());
+    for_each_entry([&](long, long c, double) { ++count[c]; });
+    M.reserve(count);
+    // Rows come in increasing order, so each insertion is at the end of its column.
+    for_each_entry([&](long r, long c, double v) { M.insert(r, c) = v; });
+    M.makeCompressed();
   }
 
   typedef std::vector<Eigen::Vector2d> Tangents;
