@@ -22,6 +22,7 @@ endif()
 include(CTest)
 find_package(CGAL REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)  # Block_LDLT factors large matrices on two threads
 include(CGAL_Eigen3_support)
 if(NOT TARGET CGAL::Eigen3_support)
   message(FATAL_ERROR "Eigen3 >= 3.3 is required")
@@ -30,7 +31,8 @@ endif()
 add_library(Surface_mesh_spherical_parameterization INTERFACE)
 target_include_directories(Surface_mesh_spherical_parameterization INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(Surface_mesh_spherical_parameterization INTERFACE CGAL::CGAL CGAL::Eigen3_support)
+target_link_libraries(Surface_mesh_spherical_parameterization INTERFACE CGAL::CGAL CGAL::Eigen3_support
+                      Threads::Threads)
 add_library(CGAL::Surface_mesh_spherical_parameterization ALIAS Surface_mesh_spherical_parameterization)
 
 # Directory of the shared development meshes, used by the tests when present.

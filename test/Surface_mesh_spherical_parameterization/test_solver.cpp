@@ -16,6 +16,7 @@
 #include <cmath>
 #include <map>
 #include <random>
+#include <thread>
 
 namespace SMSP = CGAL::Surface_mesh_spherical_parameterization;
 
@@ -241,6 +242,41 @@ static void test_block_ldlt()
                "Block_LDLT: " << m << " unknowns, refactored");
   }
   std::cout << "Block_LDLT: largest relative difference to dense LU " << worst << std::endl;
+
+  // A grid of 120 x 120 vertices, 2 unknowns each, minus the Laplacian shifted to be
+  // indefinite: large enough for two threads (where the machine has two cores); the solution
+  // is SimplicialLDLT's.
+  {
+    const int side = 120, n = side * side;
+    std::vector<Eigen::Triplet<double> > entries;
+    for(int v = 0; v < n; ++v)
+      for(int p = 0; p < 2; ++p)
+      {
+        entries.emplace_back(2 * v + p, 2 * v + p, 4.2 - 0.9 * p + 0.01 * (v % 13));
+        for(int u : {v + 1, v + side})
+          if(u < n && (u != v + 1 || (v + 1) % side != 0))
+            for(int q = 0; q < 2; ++q)
+            {
+              const double value = p == q ? -1. : 0.1 * (p - q);
+              entries.emplace_back(2 * v + p, 2 * u + q, value);
+              entries.emplace_back(2 * u + q, 2 * v + p, value);
+            }
+      }
+    Sparse A(2 * n, 2 * n);
+    A.setFromTriplets(entries.begin(), entries.end());
+    const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(2 * n, -1, 2);
+    SMSP::Block_LDLT ldlt;
+    ldlt.analyzePattern(A);
+    ldlt.factorize(A);
+    Eigen::SimplicialLDLT<Sparse> scalar(A);
+    const Eigen::VectorXd y = scalar.solve(b);
+    const double difference = ldlt.info() == Eigen::Success ? (ldlt.solve(b) - y).norm() / y.norm() : 1.;
+    std::cout << "Block_LDLT: grid of " << n << " vertices, " << ldlt.rows_on_second_thread()
+              << " block rows on a second thread, relative difference to SimplicialLDLT " << difference << std::endl;
+    SMSP_CHECK(scalar.info() == Eigen::Success && difference <= 1e-9, "Block_LDLT: grid, relative difference " << difference);
+    SMSP_CHECK(std::thread::hardware_concurrency() < 2 || ldlt.rows_on_second_thread() > 0,
+               "Block_LDLT: the grid is factored on two threads");
+  }
 
   // [[0 1] [1 0]]: the 2x2 pivot, where a scalar LDLT divides by 0.
   Sparse swap(2, 2);

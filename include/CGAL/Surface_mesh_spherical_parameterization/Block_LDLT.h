@@ -17,6 +17,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <thread>
 #include <vector>
 
 namespace CGAL {
@@ -73,6 +74,11 @@ public:
     }
     m_info = numeric() ? Eigen::Success : Eigen::NumericalIssue;
   }
+
+  /// the number of block rows that the last analysis gave to a second thread: matrices of at
+  /// least 10,000 blocks are factored on two threads where the machine has two cores, two
+  /// sets of subtrees of the elimination tree at once, then the rows above them (0: one thread).
+  std::size_t rows_on_second_thread() const { return m_schedule[1].size(); }
 
   /// `Eigen::Success` if the last analysis and factorization succeeded.
   Eigen::ComputationInfo info() const { return m_info; }
@@ -287,17 +293,101 @@ private:
     m_row.resize(m_col_start[nb]);
     m_factor.resize(m_col_start[nb]);
     m_pivot_inverse.resize(nb);
+    schedule();
   }
 
-  // Row k of the factor from the rows above it, for k = 0..nb-1.
-  bool numeric()
+  // Splits the rows for two threads: two sets of disjoint subtrees of the elimination tree,
+  // of about equal work, and the rows above them (m_schedule[2]), factored after them. A row
+  // only reads and extends the columns of its descendants, so the two sets do not meet. The
+  // work of a column is taken as the square of its count. Subtrees are split from the root
+  // down, heaviest first, and the split with the least estimated time is kept.
+  void schedule()
+  {
+    const Index nb = static_cast<Index>(m_first.size());
+    for(auto& rows : m_schedule) rows.clear();
+    std::vector<double> work(nb);
+    for(Index i = 0; i < nb; ++i) work[i] = double(m_col_count[i] + 1) * double(m_col_count[i] + 1);
+    std::vector<double> subtree = work;
+    std::vector<std::vector<Index> > children(nb);
+    std::vector<Index> roots;
+    for(Index i = 0; i < nb; ++i)
+      if(m_parent[i] >= 0)
+      {
+        subtree[m_parent[i]] += subtree[i];
+        children[m_parent[i]].push_back(i);
+      }
+      else
+        roots.push_back(i);
+    double total = 0;
+    for(Index r : roots) total += subtree[r];
+    std::vector<char> owner(nb, 2);
+    if(nb < m_parallel_blocks || std::thread::hardware_concurrency() < 2)
+    {
+      for(Index i = 0; i < nb; ++i) m_schedule[2].push_back(i);
+      return;
+    }
+    // Subtrees are split off from the root down, the heaviest first, until the rows above them
+    // would take half the work; kept is the frontier with the least estimated time: the rows
+    // above plus the larger half of the frontier, at least its heaviest subtree.
+    std::vector<Index> frontier = roots, best_frontier = roots;
+    double above = 0, best = total, rest = total;  // rest: the work of the frontier
+    while(!frontier.empty() && above < 0.5 * total)
+    {
+      auto heaviest = std::max_element(frontier.begin(), frontier.end(),
+                                       [&](Index u, Index v) { return subtree[u] < subtree[v]; });
+      const Index r = *heaviest;
+      *heaviest = frontier.back();
+      frontier.pop_back();
+      above += work[r];
+      rest -= work[r];
+      frontier.insert(frontier.end(), children[r].begin(), children[r].end());
+      double largest = 0;
+      for(Index u : frontier) largest = (std::max)(largest, subtree[u]);
+      const double estimate = above + (std::max)(0.5 * rest, largest);
+      if(estimate < best)
+      {
+        best = estimate;
+        best_frontier = frontier;
+      }
+    }
+    if(best > 0.9 * total)
+    {
+      for(Index i = 0; i < nb; ++i) m_schedule[2].push_back(i);
+      return;
+    }
+    // Greedy split of the kept frontier into two sets, the heaviest subtrees first.
+    std::sort(best_frontier.begin(), best_frontier.end(), [&](Index u, Index v) { return subtree[u] > subtree[v]; });
+    double bin[2] = {0, 0};
+    for(Index r : best_frontier)
+    {
+      const int b = bin[0] <= bin[1] ? 0 : 1;
+      bin[b] += subtree[r];
+      owner[r] = char(b);
+    }
+    std::vector<char> is_root(nb, 0);
+    for(Index r : best_frontier) is_root[r] = 1;
+    for(Index i = nb; i-- > 0;)  // parents come after their children
+      if(!is_root[i]) owner[i] = m_parent[i] >= 0 ? owner[m_parent[i]] : char(2);
+    for(Index i = 0; i < nb; ++i) m_schedule[owner[i]].push_back(i);
+  }
+
+  // Work space of one thread of the numeric factorization.
+  struct Rows_workspace
+  {
+    Blocks y;
+    std::vector<Index> tag, pattern;
+    explicit Rows_workspace(Index nb) : y(nb, Eigen::Matrix2d::Zero()), tag(nb, -1), pattern(nb) {}
+  };
+
+  // The rows `rows` of the factor (increasing), each from the rows above it in its subtree.
+  bool factor_rows(const std::vector<Index>& rows, Rows_workspace& w)
   {
     const Index nb = static_cast<Index>(m_first.size());
     const Index diagonal = static_cast<Index>(m_upper_rows.size());
-    Blocks y(nb, Eigen::Matrix2d::Zero());
-    std::vector<Index> tag(nb), pattern(nb);
-    std::fill(m_col_count.begin(), m_col_count.end(), 0);
-    for(Index k = 0; k < nb; ++k)
+    Blocks& y = w.y;
+    std::vector<Index>& tag = w.tag;
+    std::vector<Index>& pattern = w.pattern;
+    for(Index k : rows)
     {
       Index top = nb;
       tag[k] = k;
@@ -335,6 +425,24 @@ private:
     return true;
   }
 
+  // The factor, the two sets of subtrees of schedule() on two threads, then the rows above.
+  bool numeric()
+  {
+    const Index nb = static_cast<Index>(m_first.size());
+    std::fill(m_col_count.begin(), m_col_count.end(), 0);
+    Rows_workspace w(nb);
+    bool ok[2] = {true, true};
+    if(!m_schedule[0].empty() || !m_schedule[1].empty())
+    {
+      Rows_workspace w1(nb);
+      std::thread second([&] { ok[1] = factor_rows(m_schedule[1], w1); });
+      ok[0] = factor_rows(m_schedule[0], w);
+      second.join();
+      std::fill(w.tag.begin(), w.tag.end(), -1);
+    }
+    return ok[0] && ok[1] && factor_rows(m_schedule[2], w);
+  }
+
   Eigen::ComputationInfo m_info = Eigen::InvalidInput;
   Matrix m_compressed;
   std::vector<Index> m_first, m_second, m_block, m_slot, m_old_block, m_new_block;
@@ -343,6 +451,8 @@ private:
   std::vector<double> m_values;
   std::vector<Index> m_parent, m_col_count, m_row;
   std::vector<Offset> m_col_start;
+  std::vector<Index> m_schedule[3];  // rows of the two threads, then the rows above them
+  Index m_parallel_blocks = 10000;   // smaller matrices are factored on one thread
   Blocks m_factor, m_pivot_inverse;
 };
 
