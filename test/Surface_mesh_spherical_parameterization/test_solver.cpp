@@ -1,6 +1,7 @@
 // The whole path on the bundled meshes: Tutte, inverse-length and authalic weights reach a
 // residual <= 1e-10 and an embedding the exact certificate accepts. Also: Polyhedron_3,
 // inward-oriented input, and (with ../shared) that no uncertified result is called a success.
+// The linear solvers: Block_LDLT against dense LU and SimplicialLDLT, the pattern-reusing traits.
 #include "test_support.h"
 
 #include <CGAL/surface_mesh_spherical_parameterization.h>

@@ -11,7 +11,6 @@
 #include <Eigen/Core>
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseCore>
-#include <Eigen/StdVector>
 
 #include <algorithm>
 #include <array>
@@ -34,7 +33,8 @@ namespace Surface_mesh_spherical_parameterization {
 /// minimum degree ordering, and factored row by row as in `Eigen::SimplicialLDLT`, with 2x2
 /// blocks in place of numbers and 2x2 pivots: a quarter of the index work and of the ordering
 /// graph for the same arithmetic. No pivoting: the factorization fails (`Eigen::NumericalIssue`)
-/// on a singular or non-finite pivot block. The lower triangle of the matrix is read.
+/// on a singular or non-finite pivot block. The lower triangle of the matrix is read. Matrices
+/// of at least 10,000 blocks are factored on two threads where the machine has two cores.
 class Block_LDLT
 {
 public:
@@ -62,6 +62,11 @@ public:
   void factorize(const Matrix& matrix)
   {
     const Matrix& A = compressed(matrix);
+    if(A.cols() != static_cast<Eigen::Index>(m_block.size()) || A.nonZeros() != static_cast<Eigen::Index>(m_target.size()))
+    {
+      m_info = Eigen::InvalidInput;  // not the pattern analyzed
+      return;
+    }
     const Index nb = static_cast<Index>(m_first.size());
     std::fill(m_values.begin(), m_values.end(), 0.);
     for(Index k = 0; k < nb; ++k)
@@ -213,8 +218,8 @@ private:
     std::copy(m_graph_start.begin(), m_graph_start.end(), G.outerIndexPtr());
     std::copy(m_graph_rows.begin(), m_graph_rows.end(), G.innerIndexPtr());
     std::fill(G.valuePtr(), G.valuePtr() + G.nonZeros(), 1.);
-    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> inverse;
-    Eigen::AMDOrdering<int>()(G, inverse);
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> inverse(nb);
+    if(nb > 0) Eigen::AMDOrdering<int>()(G, inverse);
     m_old_block.assign(inverse.indices().data(), inverse.indices().data() + nb);
     m_new_block.assign(nb, 0);
     for(Index k = 0; k < nb; ++k) m_new_block[m_old_block[k]] = k;
@@ -299,8 +304,7 @@ private:
   // Splits the rows for two threads: two sets of disjoint subtrees of the elimination tree,
   // of about equal work, and the rows above them (m_schedule[2]), factored after them. A row
   // only reads and extends the columns of its descendants, so the two sets do not meet. The
-  // work of a column is taken as the square of its count. Subtrees are split from the root
-  // down, heaviest first, and the split with the least estimated time is kept.
+  // work of a column is taken as the square of its count.
   void schedule()
   {
     const Index nb = static_cast<Index>(m_first.size());
@@ -320,12 +324,10 @@ private:
         roots.push_back(i);
     double total = 0;
     for(Index r : roots) total += subtree[r];
-    std::vector<char> owner(nb, 2);
-    if(nb < m_parallel_blocks || std::thread::hardware_concurrency() < 2)
-    {
+    auto one_thread = [&] {
       for(Index i = 0; i < nb; ++i) m_schedule[2].push_back(i);
-      return;
-    }
+    };
+    if(nb < m_parallel_blocks || std::thread::hardware_concurrency() < 2) return one_thread();
     // Subtrees are split off from the root down, the heaviest first, until the rows above them
     // would take half the work; kept is the frontier with the least estimated time: the rows
     // above plus the larger half of the frontier, at least its heaviest subtree.
@@ -350,12 +352,9 @@ private:
         best_frontier = frontier;
       }
     }
-    if(best > 0.9 * total)
-    {
-      for(Index i = 0; i < nb; ++i) m_schedule[2].push_back(i);
-      return;
-    }
+    if(best > 0.9 * total) return one_thread();
     // Greedy split of the kept frontier into two sets, the heaviest subtrees first.
+    std::vector<char> owner(nb, 2);
     std::sort(best_frontier.begin(), best_frontier.end(), [&](Index u, Index v) { return subtree[u] > subtree[v]; });
     double bin[2] = {0, 0};
     for(Index r : best_frontier)
@@ -368,7 +367,7 @@ private:
     for(Index r : best_frontier) is_root[r] = 1;
     for(Index i = nb; i-- > 0;)  // parents come after their children
       if(!is_root[i]) owner[i] = m_parent[i] >= 0 ? owner[m_parent[i]] : char(2);
-    for(Index i = 0; i < nb; ++i) m_schedule[owner[i]].push_back(i);
+    for(Index i = 0; i < nb; ++i) m_schedule[int(owner[i])].push_back(i);
   }
 
   // Work space of one thread of the numeric factorization.
