@@ -306,7 +306,18 @@ private:
                        const std::vector<Eigen::Vector3d>& t2, const std::vector<long>& id1,
                        const std::vector<long>& id2, double shift, Matrix& A, Vector& B)
   {
-    set_entries(A, [&](auto&& entry) {
+    // Entries per column, which are those per row (the matrix is symmetric): the diagonal and
+    // the unknowns of the neighbours.
+    std::vector<int> count(static_cast<std::size_t>(B.size()), 0);
+    for(std::size_t i = 0; i < s.n; ++i)
+    {
+      int row = 1;
+      for(std::size_t k = s.offset[i]; k < s.offset[i + 1]; ++k)
+        row += (id1[s.neighbor[k]] >= 0) + (id2[s.neighbor[k]] >= 0);
+      for(long r : {id1[i], id2[i]})
+        if(r >= 0) count[r] = row;
+    }
+    set_entries(A, count, [&](auto&& entry) {
       for(std::size_t i = 0; i < s.n; ++i)
       {
         const Eigen::Vector3d sum = neighbor_sum(s, x, i);
@@ -332,24 +343,24 @@ private:
   }
 
   // Writes the entries that `for_each_entry(entry)` passes to `entry(row, column, value)`, each
-  // (row, column) once and rows in increasing order, with set_coef().
+  // (row, column) once and rows in increasing order, with set_coef(); `count` holds the number
+  // of entries of each column.
   template <typename AnyMatrix, typename ForEachEntry>
-  static void set_entries(AnyMatrix& A, ForEachEntry for_each_entry)
+  static void set_entries(AnyMatrix& A, const std::vector<int>&, ForEachEntry for_each_entry)
   {
     for_each_entry([&](long r, long c, double v) { A.set_coef(r, c, v, true); });
   }
 
   // The same for CGAL::Eigen_sparse_matrix, written in place with every column reserved to its
-  // size (counted in a first pass): its set_coef() collects triplets in a vector reserved for
+  // size: its set_coef() collects triplets in a vector reserved for
   // one entry per row, which grows by copies to the 1.4 million entries of a Newton matrix of
   // horse, and is then sorted into the matrix through a transposed copy. Same matrix.
   template <typename ForEachEntry>
-  static void set_entries(CGAL::Eigen_sparse_matrix<double>& A, ForEachEntry for_each_entry)
+  static void set_entries(CGAL::Eigen_sparse_matrix<double>& A, const std::vector<int>& count,
+                          ForEachEntry for_each_entry)
   {
     typename CGAL::Eigen_sparse_matrix<double>::EigenType& M = A.eigen_object();
-    Eigen::VectorXi count = Eigen::VectorXi::Zero(M.cols());
-    for_each_entry([&](long, long c, double) { ++count[c]; });
-    M.reserve(count);
+    M.reserve(Eigen::Map<const Eigen::VectorXi>(count.data(), static_cast<Eigen::Index>(count.size())));
     // Rows come in increasing order, so each insertion is at the end of its column.
     for_each_entry([&](long r, long c, double v) { M.insert(r, c) = v; });
     M.makeCompressed();
