@@ -57,7 +57,9 @@ namespace Surface_mesh_spherical_parameterization {
 /// that result is kept if it converges.
 /// Level weights blend uniform weights into the inherited ones with the logarithm of the
 /// level size (uniform on the tetrahedron, the given weights on the input mesh): coarse levels
-/// with non-uniform weights may have only degenerate solutions. If Newton stalls, a weight
+/// with non-uniform weights may have only degenerate solutions; a level that ends short of its
+/// tolerance is solved again from the same start with the blend of the level below, kept if it
+/// converges. If Newton stalls, a weight
 /// homotopy (on the input mesh) and then `Relaxation_Newton_solver` (on the input mesh and on
 /// levels of at most 5,000 vertices) continue; a relaxation result is kept only if every face
 /// is positive, the map has not collapsed and the residual is lower.
@@ -214,8 +216,31 @@ private:
       s = level_system();
       gather(level_vertices, x, xl);
       level.vertices = s.n;
+      const internal::Positions start = xl;
       res = solve_level(s, xl, finest ? m_options.tolerance : m_level_tolerance, finest ? &s : nullptr, solved_t,
                         level, r, stop);
+      if(!finest && res > m_level_tolerance && !r.cancelled)
+      {
+        // The level's blend may have no valid solution near its start (double cone, cotangent
+        // weights, level of 152 vertices: guarded steps stall at 1.5e-5, unguarded ones converge
+        // with 165 of its 300 faces turned over): solved again from the same start with the
+        // blend of the level below, which is kept if it converges.
+        const internal::Spherical_system inherited = hierarchy.system(level_vertices, level_index);
+        if(std::any_of(inherited.weight.begin(), inherited.weight.end(),
+                       [&](double w) { return w != inherited.weight.front(); }))
+        {
+          internal::Spherical_system below = internal::blend_weights(inherited, solved_t);
+          internal::Positions y = start;
+          const double res_below = solve_level(below, y, m_level_tolerance, nullptr, solved_t, level, r, stop);
+          if(res_below <= m_level_tolerance)
+          {
+            xl.swap(y);
+            s = std::move(below);
+            res = res_below;
+            t = solved_t;
+          }
+        }
+      }
       scatter(level_vertices, xl, x);
       level.residual = res;
       level.seconds = std::chrono::duration<double>(Clock::now() - level_start).count();
