@@ -216,7 +216,7 @@ private:
       s = level_system();
       gather(level_vertices, x, xl);
       level.vertices = s.n;
-      const internal::Positions start = xl;
+      const internal::Positions start = finest ? internal::Positions() : xl;  // for a second try
       res = solve_level(s, xl, finest ? m_options.tolerance : m_level_tolerance, finest ? &s : nullptr, solved_t,
                         level, r, stop);
       if(!finest && res > m_level_tolerance && !r.cancelled)
@@ -224,7 +224,8 @@ private:
         // The level's blend may have no valid solution near its start (double cone, cotangent
         // weights, level of 152 vertices: guarded steps stall at 1.5e-5, unguarded ones converge
         // with 165 of its 300 faces turned over): solved again from the same start with the
-        // blend of the level below, which is kept if it converges.
+        // blend of the level below, which is kept if it converges. (The inherited system is
+        // built again rather than kept for every level, which would double their memory.)
         const internal::Spherical_system inherited = hierarchy.system(level_vertices, level_index);
         if(std::any_of(inherited.weight.begin(), inherited.weight.end(),
                        [&](double w) { return w != inherited.weight.front(); }))
