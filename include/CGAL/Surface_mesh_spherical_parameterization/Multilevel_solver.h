@@ -227,8 +227,7 @@ private:
         // blend of the level below, which is kept if it converges. (The inherited system is
         // built again rather than kept for every level, which would double their memory.)
         const internal::Spherical_system inherited = hierarchy.system(level_vertices, level_index);
-        if(std::any_of(inherited.weight.begin(), inherited.weight.end(),
-                       [&](double w) { return w != inherited.weight.front(); }))
+        if(!internal::has_uniform_weights(inherited))
         {
           internal::Spherical_system below = internal::blend_weights(inherited, solved_t);
           internal::Positions y = start;

@@ -113,9 +113,7 @@ public:
     }
     const internal::Positions start = x;
     double res = relax_then_newton(s, x, r);
-    const bool uniform = std::all_of(s.weight.begin(), s.weight.end(),
-                                     [&](double w) { return w == s.weight.front(); });
-    if(!r.cancelled && r.status != ERROR_LINEAR_SOLVER && !uniform
+    if(!r.cancelled && r.status != ERROR_LINEAR_SOLVER && !internal::has_uniform_weights(s)
        && (res > m_options.tolerance || internal::non_positive_faces(s, x) > 0))
     {
       // Weight homotopy (Theorem 2 of the paper read both ways): solve with uniform weights,

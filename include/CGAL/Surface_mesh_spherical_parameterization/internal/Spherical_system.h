@@ -77,6 +77,12 @@ Spherical_system make_spherical_system(const TriangleMesh& tm, VertexIndexMap vi
   return s;
 }
 
+// All edges have the same weight: blending with uniform weights leaves the system as it is.
+inline bool has_uniform_weights(const Spherical_system& s)
+{
+  return std::all_of(s.weight.begin(), s.weight.end(), [&](double w) { return w == s.weight.front(); });
+}
+
 // The system with weights (1 - t) + t w_ij, between uniform (t = 0) and the given weights.
 inline Spherical_system blend_weights(const Spherical_system& s, double t)
 {
