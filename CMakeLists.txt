@@ -34,6 +34,15 @@ target_include_directories(Surface_mesh_spherical_parameterization INTERFACE
 target_link_libraries(Surface_mesh_spherical_parameterization INTERFACE CGAL::CGAL CGAL::Eigen3_support
                       Threads::Threads)
 add_library(CGAL::Surface_mesh_spherical_parameterization ALIAS Surface_mesh_spherical_parameterization)
+# Optional: METIS (Debian's libmetis-dev) orders the large Newton matrices of Block_LDLT.
+find_package(METIS QUIET)
+include(CGAL_METIS_support)
+if(TARGET CGAL::METIS_support)
+  message(STATUS "METIS found: Block_LDLT orders large matrices by nested dissection")
+  target_link_libraries(Surface_mesh_spherical_parameterization INTERFACE $<BUILD_INTERFACE:CGAL::METIS_support>)
+else()
+  message(STATUS "METIS not found: Block_LDLT orders every matrix by AMD")
+endif()
 
 # Directory of the shared development meshes, used by the tests when present.
 set(SMSP_SHARED_MESHES "${CMAKE_CURRENT_SOURCE_DIR}/../shared/meshes" CACHE PATH

@@ -235,6 +235,17 @@ static void test_block_ldlt()
     from_lower.factorize(lower);
     SMSP_CHECK(from_lower.info() == Eigen::Success && (from_lower.solve(b) - y).norm() <= 1e-9 * y.norm(),
                "Block_LDLT: " << m << " unknowns, lower triangle only");
+#ifdef CGAL_METIS_ENABLED
+    // METIS's nested dissection in place of AMD, also on graphs of one to three vertices.
+    SMSP::Block_LDLT nested;
+    nested.nested_dissection_blocks() = 0;
+    nested.analyzePattern(A);
+    nested.factorize(A);
+    SMSP_CHECK(nested.nested_dissection() && nested.info() == Eigen::Success
+               && (nested.solve(b) - y).norm() <= 1e-9 * y.norm(),
+               "Block_LDLT: " << m << " unknowns, nested dissection");
+#endif
+    SMSP_CHECK(!ldlt.nested_dissection(), "Block_LDLT: " << m << " unknowns, ordered by AMD");
     // Refactoring other values of the same pattern.
     Sparse B = A;
     B.coeffs() *= 2;
@@ -277,6 +288,20 @@ static void test_block_ldlt()
     SMSP_CHECK(scalar.info() == Eigen::Success && difference <= 1e-9, "Block_LDLT: grid, relative difference " << difference);
     SMSP_CHECK(std::thread::hardware_concurrency() < 2 || ldlt.rows_on_second_thread() > 0,
                "Block_LDLT: the grid is factored on two threads");
+#ifdef CGAL_METIS_ENABLED
+    SMSP::Block_LDLT nested;
+    nested.nested_dissection_blocks() = n;
+    nested.analyzePattern(A);
+    nested.factorize(A);
+    const double nested_difference = nested.info() == Eigen::Success ? (nested.solve(b) - y).norm() / y.norm() : 1.;
+    std::cout << "Block_LDLT: grid ordered by nested dissection, " << nested.rows_on_second_thread()
+              << " block rows on a second thread, relative difference to SimplicialLDLT " << nested_difference
+              << std::endl;
+    SMSP_CHECK(nested.nested_dissection() && nested_difference <= 1e-9,
+               "Block_LDLT: grid, nested dissection, relative difference " << nested_difference);
+#else
+    std::cout << "Block_LDLT: compiled without METIS, nested dissection not tested" << std::endl;
+#endif
   }
 
   // [[0 1] [1 0]]: the 2x2 pivot, where a scalar LDLT divides by 0.

@@ -11,6 +11,10 @@
 #include <Eigen/Core>
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseCore>
+#ifdef CGAL_METIS_ENABLED
+#include <metis.h>
+#include <Eigen/MetisSupport>
+#endif
 
 #include <algorithm>
 #include <array>
@@ -35,6 +39,11 @@ namespace Surface_mesh_spherical_parameterization {
 /// graph for the same arithmetic. No pivoting: the factorization fails (`Eigen::NumericalIssue`)
 /// on a singular or non-finite pivot block. The lower triangle of the matrix is read. Matrices
 /// of at least 10,000 blocks are factored on two threads where the machine has two cores.
+///
+/// Compiled with METIS (`CGAL_METIS_ENABLED`, which linking `CGAL::METIS_support` defines),
+/// block graphs of at least `nested_dissection_blocks()` blocks are ordered by METIS's nested
+/// dissection (`Eigen::MetisOrdering`) instead: on the Newton matrix of the 134,345-vertex
+/// `igea.off`, a factorization then takes 1.3 s instead of 5.1 s.
 class Block_LDLT
 {
 public:
@@ -84,6 +93,16 @@ public:
   /// least 10,000 blocks are factored on two threads where the machine has two cores, two
   /// sets of subtrees of the elimination tree at once, then the rows above them (0: one thread).
   std::size_t rows_on_second_thread() const { return m_schedule[1].size(); }
+
+  /// the number of blocks from which a block graph is ordered by METIS's nested dissection
+  /// instead of AMD, when compiled with METIS; 50,000 by default, to read or change. Smaller
+  /// graphs are ordered more often (whenever the Newton steps freeze other vertices), and there
+  /// AMD's cheaper ordering pays: horse's 48,484 blocks factor in 0.13 s instead of 0.24 s after
+  /// nested dissection, but its ordering takes 0.25 s instead of 0.10 s.
+  std::size_t& nested_dissection_blocks() { return m_nested_dissection_blocks; }
+
+  /// true if the last ordering computed was METIS's nested dissection.
+  bool nested_dissection() const { return m_nested_dissection; }
 
   /// `Eigen::Success` if the last analysis and factorization succeeded.
   Eigen::ComputationInfo info() const { return m_info; }
@@ -209,7 +228,8 @@ private:
     return true;
   }
 
-  // The approximate minimum degree ordering of the block graph: block J is the m_new_block[J]-th.
+  // The ordering of the block graph, approximate minimum degree or nested dissection (see
+  // nested_dissection_blocks()): block J is the m_new_block[J]-th.
   void order_blocks()
   {
     const Index nb = static_cast<Index>(m_first.size());
@@ -219,7 +239,25 @@ private:
     std::copy(m_graph_rows.begin(), m_graph_rows.end(), G.innerIndexPtr());
     std::fill(G.valuePtr(), G.valuePtr() + G.nonZeros(), 1.);
     Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> inverse(nb);
-    if(nb > 0) Eigen::AMDOrdering<int>()(G, inverse);
+    m_nested_dissection = false;
+#ifdef CGAL_METIS_ENABLED
+    if(nb > 0 && std::size_t(nb) >= m_nested_dissection_blocks)
+    {
+      // Eigen's wrapper leaves the permutation as it was if METIS reports an error, and an
+      // invalid one is then left to AMD.
+      inverse.indices().setConstant(-1);
+      Eigen::MetisOrdering<int>()(G, inverse);
+      std::vector<char> seen(nb, 0);
+      m_nested_dissection = true;
+      for(Index k = 0; k < nb && m_nested_dissection; ++k)
+      {
+        const Index J = inverse.indices()[k];
+        m_nested_dissection = J >= 0 && J < nb && !seen[J];
+        if(m_nested_dissection) seen[J] = 1;
+      }
+    }
+#endif
+    if(nb > 0 && !m_nested_dissection) Eigen::AMDOrdering<int>()(G, inverse);
     m_old_block.assign(inverse.indices().data(), inverse.indices().data() + nb);
     m_new_block.assign(nb, 0);
     for(Index k = 0; k < nb; ++k) m_new_block[m_old_block[k]] = k;
@@ -452,6 +490,8 @@ private:
   std::vector<Offset> m_col_start;
   std::vector<Index> m_schedule[3];  // rows of the two threads, then the rows above them
   Index m_parallel_blocks = 10000;   // smaller matrices are factored on one thread
+  std::size_t m_nested_dissection_blocks = 50000;
+  bool m_nested_dissection = false;
   Blocks m_factor, m_pivot_inverse;
 };
 
