@@ -12,8 +12,7 @@
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseCore>
 #ifdef CGAL_METIS_ENABLED
-#include <metis.h>
-#include <Eigen/MetisSupport>
+#include <Eigen/MetisSupport>  // includes metis.h
 #endif
 
 #include <algorithm>
