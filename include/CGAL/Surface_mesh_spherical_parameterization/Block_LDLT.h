@@ -242,18 +242,11 @@ private:
 #ifdef CGAL_METIS_ENABLED
     if(nb > 0 && std::size_t(nb) >= m_nested_dissection_blocks)
     {
-      // Eigen's wrapper leaves the permutation as it was if METIS reports an error, and an
-      // invalid one is then left to AMD.
+      // Eigen's wrapper fills the whole permutation, or leaves it as it was if METIS reports
+      // an error: then the -1 left in it hand the ordering to AMD.
       inverse.indices().setConstant(-1);
       Eigen::MetisOrdering<int>()(G, inverse);
-      std::vector<char> seen(nb, 0);
-      m_nested_dissection = true;
-      for(Index k = 0; k < nb && m_nested_dissection; ++k)
-      {
-        const Index J = inverse.indices()[k];
-        m_nested_dissection = J >= 0 && J < nb && !seen[J];
-        if(m_nested_dissection) seen[J] = 1;
-      }
+      m_nested_dissection = inverse.indices().minCoeff() >= 0;
     }
 #endif
     if(nb > 0 && !m_nested_dissection) Eigen::AMDOrdering<int>()(G, inverse);
