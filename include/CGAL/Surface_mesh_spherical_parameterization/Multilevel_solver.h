@@ -452,7 +452,7 @@ private:
                       internal::Stop_condition& stop)
   {
     typedef internal::Tangent_newton<Linear_solver> Newton;
-    Newton newton(m_linear_solver, mobius_steps);
+    Newton newton(m_linear_solver, mobius_steps, m_refreeze);
     double res = internal::residual(s, x);
     int slow = 0;
     for(std::size_t steps = 0; res > tolerance && r.newton_iterations < m_options.max_newton_iterations
@@ -491,8 +491,10 @@ private:
       level.inverse_iterations += inverse;
       r.inverse_iterations += inverse;
     }
+    m_refreeze = finest != nullptr;
     double res = newton_level(s, x, tolerance, level, r, stop);
     if(finest && res > tolerance && !r.cancelled) res = continuation(*finest, t0, x, level, r, stop);
+    m_refreeze = false;
     if(res <= tolerance || r.cancelled || (!finest && s.n > m_small_level)) return res;
     // Relaxation may end tangled, collapsed or farther from the solution; then the level keeps
     // its Newton iterate.
@@ -524,6 +526,9 @@ private:
   int m_sweeps = 5;
   std::size_t m_inverse_iterations = 0;
   bool m_unguarded = true;             // unguarded finishes in this run of solve_hierarchy()
+  // Newton steps refreeze (see internal::Tangent_newton) on the input mesh only: on the levels
+  // below it they changed the paths, and horse with Tutte weights was no longer certified.
+  bool m_refreeze = false;
   int m_crawl_steps = 3;               // Mobius steps crawl after 3 steps in a row that lower the residual by < 10%
   std::size_t m_unguarded_steps = 40;  // per unguarded finish
 };

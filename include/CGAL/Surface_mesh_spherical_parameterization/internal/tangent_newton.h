@@ -33,9 +33,16 @@ class Tangent_newton
 public:
   // With `mobius_steps`, the part of each step that is a Mobius boost (see split_boost()) is
   // taken as that conformal map, and its length is searched apart from the rest of the step.
-  explicit Tangent_newton(const LinearSolverTraits& solver, bool mobius_steps = false)
-    : m_solver(solver), m_mobius_steps(mobius_steps)
+  // With `refreeze`, a shift whose steps all fail freezes the vertices of the faces that turn
+  // over at step length 1/8 (not only at the shortest one) and is solved again with them
+  // frozen, up to refreeze_rounds() times while that freezes more vertices, before the next
+  // shift: on armadillo_loop1's input mesh (Tutte weights) a step froze 649 vertices at once and
+  // the next steps converged unshifted (see the manual).
+  explicit Tangent_newton(const LinearSolverTraits& solver, bool mobius_steps = false, bool refreeze = false)
+    : m_solver(solver), m_mobius_steps(mobius_steps), m_refreeze(refreeze)
   {}
+
+  static int refreeze_rounds() { return 3; }
 
   enum Outcome { STEP_TAKEN, NO_DESCENT, SOLVER_FAILED };
 
@@ -56,7 +63,8 @@ public:
     // Active set: a face nearly flat at the start can turn over for every step length and so
     // block every step. When positivity is kept, the vertices of the faces that turned over
     // even for the shortest step of one shift are frozen (their unknowns and equations
-    // dropped) for the next shifts, so that the rest of the mesh still moves.
+    // dropped) for the next shifts, so that the rest of the mesh still moves; with refreezing,
+    // those that turned over at step length 1/8, and the shift is solved again first.
     std::vector<long> id1(n), id2(n);
     std::vector<char> frozen(n, 0);
     Vector B(1), D(1);
@@ -90,61 +98,73 @@ public:
       shifts.clear();
       for(double shift = m_shift; shift < 11; shift *= 10) shifts.push_back(shift);
     }
-    for(double shift : shifts)
+    bool stopped = false;
+    for(std::size_t i_shift = 0; i_shift < shifts.size() && !stopped; ++i_shift)
     {
-      if(shift != shifts.front() && must_stop()) break;
-      const long m = number_unknowns(a, b, frozen, id1, id2);
-      if(m == 0) break;  // every vertex frozen
-      B.resize(m);
-      D.resize(m);
-      Matrix A(static_cast<int>(m));  // the (rows, columns) constructor of CGAL 5.5.1 reads an uninitialized flag
-      assemble(s, x, t1, t2, id1, id2, shift, A, B);
-      double det = 1;
-      bool solved = m_solver.factor(A, det) && m_solver.linear_solver(B, D) && det == 1;
-      for(long k = 0; solved && k < m; ++k)
-        solved = std::isfinite(D[k]);
-      if(solved && whole_system) solved = correct_gauge(s, x, t1, t2, id1, id2, a, b, shift, D);
-      if(!solved) continue;
-      factored = true;
-      const double t_min = shift == 0 ? 1e-4 : 0.1;
-      Eigen::Vector3d full_boost = Eigen::Vector3d::Zero();
-      if(m_mobius_steps) full_boost = split_boost(x, tangent_vectors(D, t1, t2, id1, id2), rest);
-      // Each step length t is tried with boosts of the lengths below: the Newton step's (the
-      // whole boost, t |c|), that one capped at boost_cap(), a quarter and a sixteenth of it,
-      // and none; the one with the lowest merit is kept. The boost is searched apart from the
-      // rest because the residual depends on it only weakly: near a solution, the Newton boost
-      // is often radians long while the rest of the step is short (bunny, Tutte weights, input
-      // mesh at merit 1e-6: boosts of 0.5 to 22), and taken together both are cut short.
-      const double boost_length = full_boost.norm();
-      for(double t = 1; t > t_min; t *= 0.5)
+      const double shift = shifts[i_shift];
+      for(int round = 0; round <= (m_refreeze ? refreeze_rounds() : 0); ++round)
       {
-        std::pair<double, double> best(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
-        const double full = t * boost_length;
-        const double lengths[5] = {full, (std::min)(full, boost_cap()), full / 4, full / 16, 0.};
-        for(int k = 0; k < (m_mobius_steps && full > 0 ? 5 : 1); ++k)
+        if((i_shift > 0 || round > 0) && must_stop()) { stopped = true; break; }
+        const long m = number_unknowns(a, b, frozen, id1, id2);
+        if(m == 0) { stopped = true; break; }  // every vertex frozen
+        B.resize(m);
+        D.resize(m);
+        Matrix A(static_cast<int>(m));  // the (rows, columns) constructor of CGAL 5.5.1 reads an uninitialized flag
+        assemble(s, x, t1, t2, id1, id2, shift, A, B);
+        double det = 1;
+        bool solved = m_solver.factor(A, det) && m_solver.linear_solver(B, D) && det == 1;
+        for(long k = 0; solved && k < m; ++k)
+          solved = std::isfinite(D[k]);
+        if(solved && whole_system) solved = correct_gauge(s, x, t1, t2, id1, id2, a, b, shift, D);
+        if(!solved) break;
+        factored = true;
+        const double t_min = shift == 0 ? 1e-4 : 0.1;
+        Eigen::Vector3d full_boost = Eigen::Vector3d::Zero();
+        if(m_mobius_steps) full_boost = split_boost(x, tangent_vectors(D, t1, t2, id1, id2), rest);
+        // Each step length t is tried with boosts of the lengths below: the Newton step's (the
+        // whole boost, t |c|), that one capped at boost_cap(), a quarter and a sixteenth of it,
+        // and none; the one with the lowest merit is kept. The boost is searched apart from the
+        // rest because the residual depends on it only weakly: near a solution, the Newton boost
+        // is often radians long while the rest of the step is short (bunny, Tutte weights, input
+        // mesh at merit 1e-6: boosts of 0.5 to 22), and taken together both are cut short.
+        const double boost_length = full_boost.norm();
+        for(double t = 1; t > t_min; t *= 0.5)
         {
-          if(k == 1 && full <= boost_cap()) continue;  // the same boost as k = 0
-          const Eigen::Vector3d boost = full > 0 ? Eigen::Vector3d(full_boost * (lengths[k] / boost_length)) : full_boost;
-          const std::pair<double, double> r = trial_merit(s, boost, t, make_trial, trial, merit, keep_positive, collapse);
-          if(r.second < best.second)
+          std::pair<double, double> best(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+          const double full = t * boost_length;
+          const double lengths[5] = {full, (std::min)(full, boost_cap()), full / 4, full / 16, 0.};
+          for(int k = 0; k < (m_mobius_steps && full > 0 ? 5 : 1); ++k)
           {
-            best = r;
-            best_trial.swap(trial);  // make_trial() overwrites every entry of trial
+            if(k == 1 && full <= boost_cap()) continue;  // the same boost as k = 0
+            const Eigen::Vector3d boost = full > 0 ? Eigen::Vector3d(full_boost * (lengths[k] / boost_length)) : full_boost;
+            const std::pair<double, double> r = trial_merit(s, boost, t, make_trial, trial, merit, keep_positive, collapse);
+            if(r.second < best.second)
+            {
+              best = r;
+              best_trial.swap(trial);  // make_trial() overwrites every entry of trial
+            }
+          }
+          if(best.second < merit)
+          {
+            x.swap(best_trial);
+            res = best.first;
+            m_shift = t < 1 ? shift : (shift >= 1e-3 ? shift / 10 : 0.);
+            return STEP_TAKEN;
           }
         }
-        if(best.second < merit)
-        {
-          x.swap(best_trial);
-          res = best.first;
-          m_shift = t < 1 ? shift : (shift >= 1e-3 ? shift / 10 : 0.);
-          return STEP_TAKEN;
-        }
+        if(!keep_positive) break;
+        const double t_freeze = m_refreeze ? (std::max)(t_min, 0.125) : t_min;
+        make_trial(t_freeze, t_freeze * full_boost);
+        bool more = false;
+        for(const auto& f : s.faces)
+          if(!is_positive(trial[f[0]], trial[f[1]], trial[f[2]]) && is_positive(x[f[0]], x[f[1]], x[f[2]]))
+            for(std::size_t v : f)
+            {
+              more = more || !frozen[v];
+              frozen[v] = 1;
+            }
+        if(!more) break;
       }
-      if(!keep_positive) continue;
-      make_trial(t_min, t_min * full_boost);
-      for(const auto& f : s.faces)
-        if(!is_positive(trial[f[0]], trial[f[1]], trial[f[2]]) && is_positive(x[f[0]], x[f[1]], x[f[2]]))
-          for(std::size_t v : f) frozen[v] = 1;
     }
     if(!factored) return SOLVER_FAILED;
     return NO_DESCENT;
@@ -481,6 +501,7 @@ private:
   // factorizations.
   double m_shift = 0;
   bool m_mobius_steps;
+  bool m_refreeze;
 };
 
 } // namespace internal
