@@ -176,6 +176,39 @@ static void test_mobius_step(const std::string& file)
   SMSP_CHECK(std::abs(mobius_slope - plain_slope) <= 1e-4 * std::abs(plain_slope), file << ": same slope");
 }
 
+// Refreezing: guarded steps with and without it, from a valid start far from a solution; every
+// step taken lowers the merit and keeps every face positive, and with refreezing some steps are
+// taken only after it.
+static void test_refreezing(const std::string& file, SMSP::Weight_type w)
+{
+  typedef SMSP::internal::Tangent_newton<SMSP::Multilevel_solver<>::Linear_solver> Newton;
+  Mesh m;
+  SMSP_CHECK(SMSP::IO::read_triangle_mesh(file, m).is_valid(), file << ": read");
+  auto wm = m.add_property_map<Mesh::Edge_index, double>("e:w").first;
+  SMSP::compute_edge_weights(m, m.points(), wm, w);
+  const SMSP::internal::Spherical_system s = SMSP::internal::make_spherical_system(m, get(CGAL::vertex_index, m), wm);
+  const SMSP::internal::Positions start = projected_positions(m);
+  SMSP_CHECK(SMSP::internal::non_positive_faces(s, start) == 0, file << ": the radial projection is valid");
+  for(bool refreeze : {false, true})
+  {
+    Newton newton(SMSP::Multilevel_solver<>::Linear_solver(), true, refreeze);
+    SMSP::internal::Positions x = start;
+    double res = SMSP::internal::residual(s, x);
+    std::size_t steps = 0;
+    bool valid = true;
+    for(; steps < 60 && res > 1e-10; ++steps)
+    {
+      const double before = SMSP::internal::residual_norms(s, x).second;
+      if(newton.step(s, x, res, true, [] { return false; }) != Newton::STEP_TAKEN) break;
+      valid = valid && SMSP::internal::residual_norms(s, x).second < before && SMSP::internal::non_positive_faces(s, x) == 0;
+    }
+    std::cout << file << " (" << SMSP::weight_type_name(w) << "), " << (refreeze ? "refreezing" : "no refreezing") << ": "
+              << steps << " steps, " << newton.refrozen_steps() << " after refreezing, residual " << res << std::endl;
+    SMSP_CHECK(valid, file << ": every step lowers the merit and keeps the faces positive");
+    SMSP_CHECK(refreeze ? newton.refrozen_steps() > 0 : newton.refrozen_steps() == 0, file << ": steps after refreezing");
+  }
+}
+
 // Block_LDLT solves symmetric indefinite systems laid out like the Newton systems (pairs of
 // columns of one pattern, single columns between them) as a dense LU does, takes 2x2 pivots
 // where a scalar LDLT meets a zero one, and reports a singular matrix.
@@ -394,6 +427,8 @@ int main()
 
   test_mobius_step("data/dragknob.off");
   test_mobius_step("data/spot.off");
+  for(SMSP::Weight_type w : {SMSP::Weight_type::TUTTE, SMSP::Weight_type::INVERSE_LENGTH})
+    test_refreezing("data/dragknob.off", w);
 
   test_whole_system_step("data/dragknob.off");
   test_whole_system_step("data/spot.off");

@@ -44,6 +44,9 @@ public:
 
   static int refreeze_rounds() { return 3; }
 
+  // The number of steps taken after refreezing.
+  std::size_t refrozen_steps() const { return m_refrozen_steps; }
+
   enum Outcome { STEP_TAKEN, NO_DESCENT, SOLVER_FAILED };
 
   // One Newton step with backtracking: accepted only if the sum of squared residuals decreases
@@ -149,6 +152,7 @@ public:
             x.swap(best_trial);
             res = best.first;
             m_shift = t < 1 ? shift : (shift >= 1e-3 ? shift / 10 : 0.);
+            m_refrozen_steps += round > 0;
             return STEP_TAKEN;
           }
         }
@@ -502,6 +506,7 @@ private:
   double m_shift = 0;
   bool m_mobius_steps;
   bool m_refreeze;
+  std::size_t m_refrozen_steps = 0;
 };
 
 } // namespace internal
