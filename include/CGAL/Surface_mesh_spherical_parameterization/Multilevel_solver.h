@@ -46,6 +46,9 @@ namespace Surface_mesh_spherical_parameterization {
 /// and then Riemannian Newton steps on the level's equations (tangent planes, alpha
 /// eliminated, rotation gauge fixed, steps accepted only if they lower the residual and keep
 /// every face positive) bring the level close to its solution, so every level starts valid.
+/// On the input mesh, a Levenberg-Marquardt shift whose step lengths all fail freezes the
+/// vertices of the faces that turn over at an eighth of the step and is solved again, up to
+/// three times, before the shift grows.
 /// The part of a Newton step that is a Mobius boost of the sphere is taken as that exact
 /// conformal map, its length searched apart from the rest of the step; if such steps stop
 /// short of the level's tolerance, the level is solved again from the same start with plain
