@@ -37,7 +37,7 @@ public:
   // over at step length 1/8 (not only at the shortest one) and is solved again with them
   // frozen, up to refreeze_rounds() times while that freezes more vertices, before the next
   // shift: on armadillo_loop1's input mesh (Tutte weights) a step froze 649 vertices at once and
-  // the next steps converged unshifted (see the manual).
+  // the next steps converged, all but one unshifted (see the manual).
   explicit Tangent_newton(const LinearSolverTraits& solver, bool mobius_steps = false, bool refreeze = false)
     : m_solver(solver), m_mobius_steps(mobius_steps), m_refreeze(refreeze)
   {}
