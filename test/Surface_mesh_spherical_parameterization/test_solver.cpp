@@ -209,6 +209,31 @@ static void test_refreezing(const std::string& file, SMSP::Weight_type w)
   }
 }
 
+// Relaxation from the state where the multilevel solver's guarded Newton steps stalled on
+// triceratops with authalic weights (bundled): its sweeps tangle faces too small for the
+// residual to fix their orientation. Newton steps from such a tangled state, kept only when
+// they end valid, finish in a few hundred sweeps what took relaxation alone 197,885.
+static void test_tangled_relaxation()
+{
+  Mesh m, start;
+  SMSP_CHECK(SMSP::IO::read_triangle_mesh("data/triceratops.off", m).is_valid(), "triceratops: read");
+  SMSP_CHECK(CGAL::IO::read_polygon_mesh("data/triceratops_authalic_tangled.off", start)
+               && num_vertices(start) == num_vertices(m), "triceratops start: read");
+  auto wm = m.add_property_map<Mesh::Edge_index, double>("e:w").first;
+  SMSP::compute_edge_weights(m, m.points(), wm, SMSP::Weight_type::AUTHALIC);
+  const SMSP::internal::Spherical_system s = SMSP::internal::make_spherical_system(m, get(CGAL::vertex_index, m), wm);
+  SMSP::internal::Positions x;
+  for(auto v : vertices(start))
+    x.push_back(Eigen::Vector3d(start.point(v).x(), start.point(v).y(), start.point(v).z()));
+  const double before = SMSP::internal::residual(s, x);
+  SMSP::Relaxation_Newton_solver<> relaxation;
+  const SMSP::Solver_report r = relaxation.solve_system(s, x);
+  std::cout << "triceratops (authalic) from a stalled state, residual " << before << ": " << r.sweeps
+            << " sweeps, " << r.newton_iterations << " Newton steps, residual " << r.residual << std::endl;
+  SMSP_CHECK(r.status == SMSP::OK && SMSP::internal::non_positive_faces(s, x) == 0, "triceratops: converged, valid");
+  SMSP_CHECK(r.sweeps < 10000, "triceratops: Newton from the tangled states");
+}
+
 // Block_LDLT solves symmetric indefinite systems laid out like the Newton systems (pairs of
 // columns of one pattern, single columns between them) as a dense LU does, takes 2x2 pivots
 // where a scalar LDLT meets a zero one, and reports a singular matrix.
@@ -432,6 +457,8 @@ int main()
 
   test_whole_system_step("data/dragknob.off");
   test_whole_system_step("data/spot.off");
+
+  test_tangled_relaxation();
 
   test_hierarchy("data/dragknob.off");
   test_hierarchy("data/spot.off");

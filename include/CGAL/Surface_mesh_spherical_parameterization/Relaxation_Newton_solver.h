@@ -161,15 +161,15 @@ private:
   // The time limit and the progress callback, checked between sweeps and between Newton steps.
   bool must_stop(Solver_report& r, double res) { return (*m_stop)(r, res); }
 
-  // Newton steps until the residual is well below the tolerance or Newton stops descending;
-  // returns false if the linear solver failed.
+  // At most `max_steps` Newton steps, until the residual is well below the tolerance or Newton
+  // stops descending; returns false if the linear solver failed.
   bool newton(const internal::Spherical_system& s, internal::Positions& x, double& res, bool keep_positive,
-              Solver_report& r)
+              Solver_report& r, std::size_t max_steps = (std::numeric_limits<std::size_t>::max)())
   {
     typedef internal::Tangent_newton<Linear_solver> Newton;
     Newton step(m_linear_solver);
-    while(r.newton_iterations < m_options.max_newton_iterations && res > 1e-2 * m_options.tolerance
-          && !must_stop(r, res))
+    for(std::size_t k = 0; k < max_steps && r.newton_iterations < m_options.max_newton_iterations
+                           && res > 1e-2 * m_options.tolerance && !must_stop(r, res); ++k)
     {
       const auto outcome = step.step(s, x, res, keep_positive, [&] { return must_stop(r, res); });
       if(outcome == Newton::SOLVER_FAILED) return res <= m_options.tolerance;
@@ -181,13 +181,14 @@ private:
 
   // Centred relaxation, with Newton from every untangled state (from tangled states Newton
   // finds solutions with inverted faces; from untangled ones its steps keep every face
-  // positive), and from any state once relaxation has stalled.
+  // positive), from tangled states on a copy that is kept only if it ends valid, and from any
+  // state once relaxation has stalled.
   double relax_then_newton(const internal::Spherical_system& s, internal::Positions& x, Solver_report& r)
   {
     const double tol = m_options.tolerance;
     double res = internal::residual(s, x);
-    // Newton is tried first from any untangled state; after a failed try, again only once
-    // relaxation has gained a factor of 10.
+    // Newton is tried first from any state; after a failed try, again only once relaxation
+    // has gained a factor of 10.
     double newton_threshold = std::numeric_limits<double>::infinity();
     double window_start_residual = res;
     std::size_t window_start = r.sweeps, stalled_windows = 0;
@@ -206,6 +207,25 @@ private:
         if(!newton(s, x, res, positive, r)) { r.status = ERROR_LINEAR_SOLVER; break; }
         if(res <= tol) break;
         if(reverted && res >= res_before) guard = false;
+        newton_threshold = 0.1 * res;
+      }
+      else if(near)
+      {
+        // Relaxation may converge to a valid solution through tangled states whose faces are
+        // too small for the residual to fix their orientation (horse, Tutte weights, level of
+        // 4,264 vertices: 247 faces not positive at residual 1e-9, still 17 at 3e-13, 48,000
+        // sweeps in 7.6 s). Unguarded Newton steps from such a state reach the solution in a
+        // few steps; they are kept only if they end converged with every face positive (a
+        // failed factorization ends the try, not the solve).
+        internal::Positions y = x;
+        double ry = res;
+        if(newton(s, y, ry, false, r, m_tangled_newton_steps) && ry <= tol && internal::non_positive_faces(s, y) == 0
+           && internal::collapse_ratio(s, y) <= 0.5)
+        {
+          x.swap(y);
+          res = ry;
+          break;
+        }
         newton_threshold = 0.1 * res;
       }
       reverted = false;
@@ -242,6 +262,7 @@ private:
   }
 
   internal::Stop_condition* m_stop = nullptr;  // of the running solve_system()
+  std::size_t m_tangled_newton_steps = 40;     // per try from a tangled state
   Solver_options m_options;
   Linear_solver m_linear_solver;
 };
