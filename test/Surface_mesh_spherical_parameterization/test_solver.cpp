@@ -555,6 +555,12 @@ int main()
         // Fingers and legs: the multilevel path on protrusions must certify.
         const SMSP::Parameterization_result r = run(shared + "/" + name + ".off", w, SMSP::Multilevel_solver<>());
         SMSP_CHECK(r.is_valid(), "multilevel " << name << " " << SMSP::weight_type_name(w) << ": " << r.message);
+        // Below the input mesh a level runs at most two relaxation fallbacks of 20,000 sweeps
+        // (and a batch of 20) after 5 guarded sweeps each (hand with inverse-length weights took
+        // 100,010 sweeps on its level of 43 vertices without the bound).
+        std::size_t most = 0;
+        for(std::size_t l = 0; l + 1 < r.solver.levels.size(); ++l) most = (std::max)(most, r.solver.levels[l].sweeps);
+        SMSP_CHECK(most <= 2 * (5 + 20000 + 20), "multilevel " << name << ": " << most << " sweeps on a level");
       }
   return smsp_finish();
 }

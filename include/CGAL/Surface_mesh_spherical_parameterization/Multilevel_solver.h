@@ -505,6 +505,11 @@ private:
     Relaxation_Newton_solver<Linear_solver> fallback(m_options, m_linear_solver);
     fallback.options().tolerance = tolerance;
     fallback.options().max_seconds = m_options.max_seconds - stop.seconds();
+    // A level below the input mesh is only a start for the next one, which often converges
+    // from an unconverged level; unbounded, relaxation took the time of the input mesh
+    // (armadillo_loop1, cotangent weights: 32,185 sweeps on the level of 331 vertices, 100,365
+    // on the level of 4,875).
+    if(!finest) fallback.options().max_sweeps = (std::min)(fallback.options().max_sweeps, m_level_fallback_sweeps);
     const Solver_report f = fallback.solve_system(s, x);
     level.sweeps += f.sweeps;
     level.newton_iterations += f.newton_iterations;
@@ -526,6 +531,7 @@ private:
   // 60 s with 1e-6, certified in 18 s with 1e-9).
   double m_level_tolerance = 1e-9;
   std::size_t m_small_level = 5000;  // coarser levels fall back to relaxation when Newton stalls
+  std::size_t m_level_fallback_sweeps = 20000;  // per fallback below the input mesh
   int m_sweeps = 5;
   std::size_t m_inverse_iterations = 0;
   bool m_unguarded = true;             // unguarded finishes in this run of solve_hierarchy()
