@@ -217,7 +217,7 @@ static void test_tangled_relaxation()
 {
   Mesh m, start;
   SMSP_CHECK(SMSP::IO::read_triangle_mesh("data/triceratops.off", m).is_valid(), "triceratops: read");
-  SMSP_CHECK(CGAL::IO::read_polygon_mesh("data/triceratops_authalic_tangled.off", start)
+  SMSP_CHECK(CGAL::IO::read_polygon_mesh("data/triceratops_authalic_stalled.off", start)
                && num_vertices(start) == num_vertices(m), "triceratops start: read");
   auto wm = m.add_property_map<Mesh::Edge_index, double>("e:w").first;
   SMSP::compute_edge_weights(m, m.points(), wm, SMSP::Weight_type::AUTHALIC);
