@@ -211,8 +211,8 @@ static void test_refreezing(const std::string& file, SMSP::Weight_type w)
 
 // Relaxation from the state where the multilevel solver's guarded Newton steps stalled on
 // triceratops with authalic weights (bundled): its sweeps tangle faces too small for the
-// residual to fix their orientation. Newton steps from such a tangled state, kept only when
-// they end valid, finish in a few hundred sweeps what took relaxation alone 197,885.
+// residual to fix their orientation. With Newton steps from such a tangled state, kept only
+// when they end valid, the solve takes 880 sweeps; without them it took 197,880.
 static void test_tangled_relaxation()
 {
   Mesh m, start;
