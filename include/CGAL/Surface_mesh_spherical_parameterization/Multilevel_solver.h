@@ -440,7 +440,7 @@ private:
     if(level_done(res, tolerance, r)) return res;
     internal::Positions y = x;
     const double finish = newton_steps(s, y, tolerance, mobius_steps, false, 0, level, r, stop);
-    if(!(finish < res) || internal::non_positive_faces(s, y) > 0 || internal::collapse_ratio(s, y) > 0.5) return res;
+    if(!(finish < res) || !internal::untangled_uncollapsed(s, y)) return res;
     x.swap(y);
     ++level.unguarded_finishes;
     return finish;
@@ -517,7 +517,7 @@ private:
     r.newton_iterations += f.newton_iterations;
     r.cancelled = r.cancelled || f.cancelled;
     if(f.status == ERROR_LINEAR_SOLVER) r.status = ERROR_LINEAR_SOLVER;
-    if(f.residual < res && internal::non_positive_faces(s, x) == 0 && internal::collapse_ratio(s, x) <= 0.5)
+    if(f.residual < res && internal::untangled_uncollapsed(s, x))
       return f.residual;
     x = valid;
     return res;

@@ -219,8 +219,7 @@ private:
         // failed factorization ends the try, not the solve).
         internal::Positions y = x;
         double ry = res;
-        if(newton(s, y, ry, false, r, m_tangled_newton_steps) && ry <= tol && internal::non_positive_faces(s, y) == 0
-           && internal::collapse_ratio(s, y) <= 0.5)
+        if(newton(s, y, ry, false, r, m_tangled_newton_steps) && ry <= tol && internal::untangled_uncollapsed(s, y))
         {
           x.swap(y);
           res = ry;

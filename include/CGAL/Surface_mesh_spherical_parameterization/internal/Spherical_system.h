@@ -211,6 +211,12 @@ inline std::size_t non_positive_faces(const Spherical_system& s, const Positions
   return bad;
 }
 
+// A map that may replace a valid iterate: every face positive (exact test), not collapsed.
+inline bool untangled_uncollapsed(const Spherical_system& s, const Positions& x)
+{
+  return non_positive_faces(s, x) == 0 && collapse_ratio(s, x) <= 0.5;
+}
+
 } // namespace internal
 } // namespace Surface_mesh_spherical_parameterization
 } // namespace CGAL
