@@ -236,6 +236,14 @@ int run(int argc, char** argv)
   std::cout << "distortion: angle mean " << distortion.angle.mean << " max " << distortion.angle.max
             << " deg; area mean " << distortion.area.mean << " max " << distortion.area.max
             << "; edge length mean " << distortion.length.mean << " max " << distortion.length.max << std::endl;
+  // Where a solve that did not converge fails, and how small the map is there.
+  const bool diagnosed = r.status == SMSP::ERROR_NOT_CONVERGED;
+  SMSP::Residual_diagnosis diagnosis;
+  if(diagnosed)
+  {
+    diagnosis = SMSP::diagnose_residual(mesh, spm, wm);
+    std::cout << "diagnosis: " << diagnosis.summary() << std::endl;
+  }
   std::cout << "time: " << seconds_since(start) << " s" << std::endl;
 
   report["status"] = r.is_valid() ? "OK" : "error";
@@ -262,6 +270,17 @@ int run(int argc, char** argv)
   report["min_alpha"] = r.solver.min_alpha;
   report["certificate"] = certificate_json(r.certificate);
   report["distortion"] = distortion_json(distortion);
+  if(diagnosed)
+  {
+    const CGAL::Bbox_3& b = diagnosis.region_box;
+    report["diagnosis"] = {{"max_residual", diagnosis.max_residual},
+                           {"worst_vertex", diagnosis.worst_vertex},
+                           {"region_vertices", diagnosis.region_vertices},
+                           {"region_box", {b.xmin(), b.ymin(), b.zmin(), b.xmax(), b.ymax(), b.zmax()}},
+                           {"region_relative_size", diagnosis.region_relative_size},
+                           {"region_shortest_edge", diagnosis.region_shortest_edge},
+                           {"shortest_edge", diagnosis.shortest_edge}};
+  }
   if(!write_report(report_file, report)) return fail("cannot write " + report_file);
   if(!r.is_valid()) return fail("NOT CERTIFIED: " + r.message + (written ? " (last iterate written to " + files[1] + ")" : ""));
   if(!written) return fail("cannot write " + files[1]);

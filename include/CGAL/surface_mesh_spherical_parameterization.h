@@ -22,6 +22,7 @@
 #include <CGAL/Surface_mesh_spherical_parameterization/distortion.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/named_parameters.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/parameterize.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/residual_diagnosis.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/validate.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/verify.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/weights.h>

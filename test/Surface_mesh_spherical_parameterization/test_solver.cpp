@@ -234,6 +234,48 @@ static void test_tangled_relaxation()
   SMSP_CHECK(r.sweeps < 10000, "triceratops: Newton from the tangled states");
 }
 
+// The diagnosis of a map that did not converge (triceratops' stalled state, authalic weights)
+// agrees with the residual and the map, recomputed here vertex by vertex and edge by edge.
+static void test_residual_diagnosis()
+{
+  Mesh m, start;
+  SMSP_CHECK(SMSP::IO::read_triangle_mesh("data/triceratops.off", m).is_valid(), "triceratops: read");
+  SMSP_CHECK(CGAL::IO::read_polygon_mesh("data/triceratops_authalic_stalled.off", start)
+               && num_vertices(start) == num_vertices(m), "triceratops start: read");
+  auto wm = m.add_property_map<Mesh::Edge_index, double>("e:w").first;
+  SMSP::compute_edge_weights(m, m.points(), wm, SMSP::Weight_type::AUTHALIC);
+  auto spm = m.add_property_map<Mesh::Vertex_index, Point_3>("v:smsp_sphere").first;
+  for(auto v : vertices(m)) spm[v] = start.point(v);
+  const SMSP::Residual_diagnosis d = SMSP::diagnose_residual(m, spm, wm);
+  std::cout << "diagnosis of triceratops' stalled state: " << d.summary() << std::endl;
+
+  const SMSP::internal::Spherical_system s = SMSP::internal::make_spherical_system(m, get(CGAL::vertex_index, m), wm);
+  SMSP::internal::Positions x;
+  for(auto v : vertices(start)) x.push_back(Eigen::Vector3d(start.point(v).x(), start.point(v).y(), start.point(v).z()));
+  const double largest = SMSP::internal::residual(s, x);
+  SMSP_CHECK(largest > 1e-6 && d.max_residual == largest, "diagnosis: the largest residual " << d.max_residual);
+  SMSP_CHECK(SMSP::internal::vertex_residual_norms(s, x, d.worst_vertex).first == largest, "diagnosis: the worst vertex");
+  std::size_t region = 0;
+  double shortest = std::numeric_limits<double>::infinity(), region_shortest = shortest;
+  CGAL::Bbox_3 box;
+  for(auto v : vertices(m))
+  {
+    const bool in = SMSP::internal::vertex_residual_norms(s, x, v).first >= 0.1 * largest;
+    region += in;
+    if(in) box += m.point(v).bbox();
+    for(auto h : halfedges_around_target(halfedge(v, m), m))
+    {
+      const double chord = (x[v] - x[source(h, m)]).norm();
+      shortest = (std::min)(shortest, chord);
+      if(in) region_shortest = (std::min)(region_shortest, chord);
+    }
+  }
+  SMSP_CHECK(d.region_vertices == region && region >= 1 && region < num_vertices(m), "diagnosis: " << region << " vertices in the region");
+  SMSP_CHECK(d.region_box == box && d.region_relative_size > 0 && d.region_relative_size <= 1, "diagnosis: the region's box");
+  SMSP_CHECK(d.shortest_edge == shortest && d.region_shortest_edge == region_shortest && shortest <= region_shortest
+               && shortest > 0, "diagnosis: shortest edges " << shortest << ", " << region_shortest);
+}
+
 // Block_LDLT solves symmetric indefinite systems laid out like the Newton systems (pairs of
 // columns of one pattern, single columns between them) as a dense LU does, takes 2x2 pivots
 // where a scalar LDLT meets a zero one, and reports a singular matrix.
@@ -459,6 +501,7 @@ int main()
   test_whole_system_step("data/spot.off");
 
   test_tangled_relaxation();
+  test_residual_diagnosis();
 
   test_hierarchy("data/dragknob.off");
   test_hierarchy("data/spot.off");

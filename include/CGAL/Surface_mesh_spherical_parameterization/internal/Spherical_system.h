@@ -111,19 +111,27 @@ inline double alpha(const Spherical_system& s, const Positions& x, std::size_t i
   return s.degree[i] * x[i].squaredNorm() - x[i].dot(neighbor_sum(s, x, i));
 }
 
+// Max norm and sum of squares of the 4 equations of vertex i, |x_i|^2 = 1 and
+// alpha_i x_i = (L x)_i, alpha eliminated.
+inline std::pair<double, double> vertex_residual_norms(const Spherical_system& s, const Positions& x, std::size_t i)
+{
+  const Eigen::Vector3d lx = s.degree[i] * x[i] - neighbor_sum(s, x, i);
+  const double a = x[i].dot(lx) / x[i].squaredNorm();
+  const Eigen::Vector3d e = a * x[i] - lx;
+  const double sphere = x[i].squaredNorm() - 1.;
+  return std::make_pair((std::max)(e.cwiseAbs().maxCoeff(), std::abs(sphere)), e.squaredNorm() + sphere * sphere);
+}
+
 // Max norm (the reported residual) and sum of squares (the smoother merit of line searches)
-// of the 4n equations |x_i|^2 = 1, alpha_i x_i = (L x)_i, alpha eliminated.
+// of the 4n equations.
 inline std::pair<double, double> residual_norms(const Spherical_system& s, const Positions& x)
 {
   double max = 0, squares = 0;
   for(std::size_t i = 0; i < s.n; ++i)
   {
-    const Eigen::Vector3d lx = s.degree[i] * x[i] - neighbor_sum(s, x, i);
-    const double a = x[i].dot(lx) / x[i].squaredNorm();
-    const Eigen::Vector3d e = a * x[i] - lx;
-    const double sphere = x[i].squaredNorm() - 1.;
-    max = (std::max)(max, (std::max)(e.cwiseAbs().maxCoeff(), std::abs(sphere)));
-    squares += e.squaredNorm() + sphere * sphere;
+    const std::pair<double, double> v = vertex_residual_norms(s, x, i);
+    max = (std::max)(max, v.first);
+    squares += v.second;
   }
   return std::make_pair(max, squares);
 }
