@@ -209,6 +209,17 @@ static void test_refreezing(const std::string& file, SMSP::Weight_type w)
   }
 }
 
+// Triceratops with authalic weights (in "e:w") and the bundled state where the multilevel
+// solver's guarded Newton steps stalled on it (as the positions of `start`).
+static void read_stalled_triceratops(Mesh& m, Mesh& start)
+{
+  SMSP_CHECK(SMSP::IO::read_triangle_mesh("data/triceratops.off", m).is_valid(), "triceratops: read");
+  SMSP_CHECK(CGAL::IO::read_polygon_mesh("data/triceratops_authalic_stalled.off", start)
+               && num_vertices(start) == num_vertices(m), "triceratops start: read");
+  auto wm = m.add_property_map<Mesh::Edge_index, double>("e:w").first;
+  SMSP::compute_edge_weights(m, m.points(), wm, SMSP::Weight_type::AUTHALIC);
+}
+
 // Relaxation from the state where the multilevel solver's guarded Newton steps stalled on
 // triceratops with authalic weights (bundled): its sweeps tangle faces too small for the
 // residual to fix their orientation. With Newton steps from such a tangled state, kept only
@@ -216,11 +227,8 @@ static void test_refreezing(const std::string& file, SMSP::Weight_type w)
 static void test_tangled_relaxation()
 {
   Mesh m, start;
-  SMSP_CHECK(SMSP::IO::read_triangle_mesh("data/triceratops.off", m).is_valid(), "triceratops: read");
-  SMSP_CHECK(CGAL::IO::read_polygon_mesh("data/triceratops_authalic_stalled.off", start)
-               && num_vertices(start) == num_vertices(m), "triceratops start: read");
-  auto wm = m.add_property_map<Mesh::Edge_index, double>("e:w").first;
-  SMSP::compute_edge_weights(m, m.points(), wm, SMSP::Weight_type::AUTHALIC);
+  read_stalled_triceratops(m, start);
+  const auto wm = m.property_map<Mesh::Edge_index, double>("e:w").first;
   const SMSP::internal::Spherical_system s = SMSP::internal::make_spherical_system(m, get(CGAL::vertex_index, m), wm);
   SMSP::internal::Positions x;
   for(auto v : vertices(start))
@@ -239,11 +247,8 @@ static void test_tangled_relaxation()
 static void test_residual_diagnosis()
 {
   Mesh m, start;
-  SMSP_CHECK(SMSP::IO::read_triangle_mesh("data/triceratops.off", m).is_valid(), "triceratops: read");
-  SMSP_CHECK(CGAL::IO::read_polygon_mesh("data/triceratops_authalic_stalled.off", start)
-               && num_vertices(start) == num_vertices(m), "triceratops start: read");
-  auto wm = m.add_property_map<Mesh::Edge_index, double>("e:w").first;
-  SMSP::compute_edge_weights(m, m.points(), wm, SMSP::Weight_type::AUTHALIC);
+  read_stalled_triceratops(m, start);
+  const auto wm = m.property_map<Mesh::Edge_index, double>("e:w").first;
   auto spm = m.add_property_map<Mesh::Vertex_index, Point_3>("v:smsp_sphere").first;
   for(auto v : vertices(m)) spm[v] = start.point(v);
   const SMSP::Residual_diagnosis d = SMSP::diagnose_residual(m, spm, wm);
