@@ -29,8 +29,8 @@ namespace Surface_mesh_spherical_parameterization {
 /// \brief where a spherical map fails the equations most, and how small the map is there.
 ///
 /// The evidence for a solve that did not converge: a map that shrinks a region until its
-/// edges approach the spacing of doubles (\f$ 2^{-52} \approx 2.2 \cdot 10^{-16} \f$ near the
-/// unit sphere) cannot hold the solution there. The residual of a vertex is the largest
+/// edges approach the spacing of doubles cannot hold the solution there (coordinates on the
+/// unit sphere are spaced by at most the machine epsilon \f$ 2^{-52} \approx 2.2 \cdot 10^{-16} \f$). The residual of a vertex is the largest
 /// absolute value of its equations, as in `Solver_report::residual`, with the weights scaled to
 /// mean 1.
 struct Residual_diagnosis
