@@ -113,9 +113,10 @@ int single(const std::string& file, const std::string& weights, const std::strin
     return 0;
   }
   auto spm = mesh.add_property_map<Mesh::Vertex_index, K::Point_3>("v:smsp_sphere").first;
+  auto wm = mesh.add_property_map<Mesh::Edge_index, double>("e:smsp_weight", 0.).first;
   const SMSP::Parameterization_result r = with_solver(solver, backend, inverse_iterations, [&](auto s) {
     return SMSP::parameterize(mesh, spm, SMSP::nonlinear_solver(s, SMSP::weight_type(parse_weights(weights),
-                                                                 CGAL::parameters::maximum_running_time(max_seconds))));
+                                                                 SMSP::edge_weight_map(wm).maximum_running_time(max_seconds))));
   });
   const double total = since(start);
   const SMSP::Distortion_measures d = SMSP::measure_distortion(mesh, spm);
@@ -131,6 +132,7 @@ int single(const std::string& file, const std::string& weights, const std::strin
               {"newton", r.solver.newton_iterations}, {"residual", r.solver.residual}, {"levels", levels.str()},
               {"verdict", r.is_valid() ? "certified" : (r.certificate.is_bijective ? "bijective, not converged" : r.certificate.verdict())},
               {"angle", d.angle.mean}, {"area", d.area.mean}, {"length", d.length.mean}});
+  if(r.status == SMSP::ERROR_NOT_CONVERGED) row["diagnosis"] = SMSP::diagnose_residual(mesh, spm, wm).summary();
   std::cout << row.dump() << std::endl;
   return 0;
 }
@@ -258,12 +260,15 @@ int main(int argc, char** argv)
                "| mesh | V | weights | solver / backend | read s | validate s | weights s | initial s | solve s | certify s | total s | peak MB | "
                "bytes/vertex | sweeps | Newton | per level | residual | verdict | angle dist. deg | area dist. | length dist. |\n"
                "|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---|---:|---:|---:|" << std::endl;
+  std::vector<std::string> diagnoses;  // of the runs that did not converge, printed after the table
   for(const std::string& f : files)
     for(const std::string& w : weights)
       for(const std::string& b : backends)
       {
         const json r = run_child(argv[0], f, w, solver, b, inverse_iterations, max_seconds);
         print_row(r);
+        if(r.contains("diagnosis"))
+          diagnoses.push_back(r["mesh"].get<std::string>() + ", " + w + ", " + b + ": " + r["diagnosis"].get<std::string>());
         if(loops > 0 && w == weights.front() && b == backends.front() && r.contains("vertices")
            && (f == files.front() || std::find(subdivided.begin(), subdivided.end(), f) != subdivided.end()))
         {
@@ -271,6 +276,11 @@ int main(int argc, char** argv)
           series_certified = series_certified && r["verdict"] == "certified";
         }
       }
+  if(!diagnoses.empty())
+  {
+    std::cout << "\nWhere the runs that did not converge stopped (the residual's region on the input mesh, the map's shortest edges):\n";
+    for(const std::string& d : diagnoses) std::cout << "- " << d << "\n";
+  }
   for(const std::string& f : subdivided) std::remove(f.c_str());
   if(series.size() >= 2)
   {

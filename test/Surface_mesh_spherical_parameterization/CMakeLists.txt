@@ -95,6 +95,9 @@ endif()
 # The benchmark runs (its tables are produced by hand, in Release, outside ctest).
 add_test(NAME benchmark_smoke COMMAND benchmark_sphere --weights tutte,authalic ${data}/dragknob.off)
 set_tests_properties(benchmark_smoke PROPERTIES PASS_REGULAR_EXPRESSION "dragknob.off \\| 161 \\| authalic .*certified")
+add_test(NAME benchmark_diagnosis COMMAND benchmark_sphere --weights tutte --max-seconds 0 ${data}/spot.off)
+set_tests_properties(benchmark_diagnosis PROPERTIES PASS_REGULAR_EXPRESSION
+                     "spot.off \\| 2930 \\| tutte .*bijective, not converged.*did not converge stopped.*\n- [^\n]*spot.off, tutte, block-ldlt: largest residual [0-9.e+-]+ at vertex")
 add_test(NAME benchmark_distortion_smoke COMMAND benchmark_distortion --max-seconds 30 ${data}/dragknob.off)
 set_tests_properties(benchmark_distortion_smoke PROPERTIES
                      PASS_REGULAR_EXPRESSION "dragknob.off \\| 161 \\| two-hemispheres \\| [0-9.]+ / [0-9.]+ \\|.* \\| 0 \\| bijective")
