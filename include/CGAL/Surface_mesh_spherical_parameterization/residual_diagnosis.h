@@ -98,15 +98,15 @@ Residual_diagnosis diagnose_residual(const TriangleMesh& tm, VertexSphereMap spm
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   const internal::Spherical_system s = internal::make_spherical_system(tm, vim, wm);
   internal::Positions x(s.n);
-  std::vector<Bbox_3> input(s.n);
+  std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> vertex(s.n);
   Bbox_3 all;
   for(auto v : vertices(tm))
   {
     const auto& q = get(spm, v);
     const std::size_t i = get(vim, v);
     x[i] = Eigen::Vector3d(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
-    input[i] = get(vpm, v).bbox();
-    all += input[i];
+    vertex[i] = v;
+    all += get(vpm, v).bbox();
   }
   Residual_diagnosis d;
   std::vector<double> residual(s.n);
@@ -130,7 +130,7 @@ Residual_diagnosis diagnose_residual(const TriangleMesh& tm, VertexSphereMap spm
     }
     if(!in_region) continue;
     ++d.region_vertices;
-    d.region_box += input[i];
+    d.region_box += get(vpm, vertex[i]).bbox();
   }
   d.region_relative_size = diagonal(all) > 0 ? diagonal(d.region_box) / diagonal(all) : 0.;
   return d;
