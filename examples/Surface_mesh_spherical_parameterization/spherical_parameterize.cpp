@@ -59,6 +59,18 @@ json distortion_json(const SMSP::Distortion_measures& d)
   return {{"angle_degrees", stat(d.angle)}, {"area_ratio", stat(d.area)}, {"edge_length_ratio", stat(d.length)}};
 }
 
+json diagnosis_json(const SMSP::Residual_diagnosis& d)
+{
+  const CGAL::Bbox_3& b = d.region_box;
+  return {{"max_residual", d.max_residual},
+          {"worst_vertex", d.worst_vertex},
+          {"region_vertices", d.region_vertices},
+          {"region_box", {b.xmin(), b.ymin(), b.zmin(), b.xmax(), b.ymax(), b.zmax()}},
+          {"region_relative_size", d.region_relative_size},
+          {"region_shortest_edge", d.region_shortest_edge},
+          {"shortest_edge", d.shortest_edge}};
+}
+
 void print_certificate(const SMSP::Certificate& c)
 {
   std::cout << "certificate: " << c.verdict() << " (faces " << c.faces << ": positive " << c.positive
@@ -237,12 +249,11 @@ int run(int argc, char** argv)
             << " deg; area mean " << distortion.area.mean << " max " << distortion.area.max
             << "; edge length mean " << distortion.length.mean << " max " << distortion.length.max << std::endl;
   // Where a solve that did not converge fails, and how small the map is there.
-  const bool diagnosed = r.status == SMSP::ERROR_NOT_CONVERGED;
-  SMSP::Residual_diagnosis diagnosis;
-  if(diagnosed)
+  if(r.status == SMSP::ERROR_NOT_CONVERGED)
   {
-    diagnosis = SMSP::diagnose_residual(mesh, spm, wm);
+    const SMSP::Residual_diagnosis diagnosis = SMSP::diagnose_residual(mesh, spm, wm);
     std::cout << "diagnosis: " << diagnosis.summary() << std::endl;
+    report["diagnosis"] = diagnosis_json(diagnosis);
   }
   std::cout << "time: " << seconds_since(start) << " s" << std::endl;
 
@@ -270,17 +281,6 @@ int run(int argc, char** argv)
   report["min_alpha"] = r.solver.min_alpha;
   report["certificate"] = certificate_json(r.certificate);
   report["distortion"] = distortion_json(distortion);
-  if(diagnosed)
-  {
-    const CGAL::Bbox_3& b = diagnosis.region_box;
-    report["diagnosis"] = {{"max_residual", diagnosis.max_residual},
-                           {"worst_vertex", diagnosis.worst_vertex},
-                           {"region_vertices", diagnosis.region_vertices},
-                           {"region_box", {b.xmin(), b.ymin(), b.zmin(), b.xmax(), b.ymax(), b.zmax()}},
-                           {"region_relative_size", diagnosis.region_relative_size},
-                           {"region_shortest_edge", diagnosis.region_shortest_edge},
-                           {"shortest_edge", diagnosis.shortest_edge}};
-  }
   if(!write_report(report_file, report)) return fail("cannot write " + report_file);
   if(!r.is_valid()) return fail("NOT CERTIFIED: " + r.message + (written ? " (last iterate written to " + files[1] + ")" : ""));
   if(!written) return fail("cannot write " + files[1]);

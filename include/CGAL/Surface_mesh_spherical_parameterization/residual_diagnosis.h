@@ -30,9 +30,10 @@ namespace Surface_mesh_spherical_parameterization {
 ///
 /// The evidence for a solve that did not converge: a map that shrinks a region until its
 /// edges approach the spacing of doubles cannot hold the solution there (coordinates on the
-/// unit sphere are spaced by at most the machine epsilon \f$ 2^{-52} \approx 2.2 \cdot 10^{-16} \f$). The residual of a vertex is the largest
-/// absolute value of its equations, as in `Solver_report::residual`, with the weights scaled to
-/// mean 1.
+/// unit sphere are spaced by at most the machine epsilon
+/// \f$ 2^{-52} \approx 2.2 \cdot 10^{-16} \f$). The residual of a vertex is the largest
+/// absolute value of its equations, as in `Solver_report::residual`, with the weights scaled
+/// to mean 1.
 struct Residual_diagnosis
 {
   double max_residual = 0;           ///< the largest residual of a vertex
