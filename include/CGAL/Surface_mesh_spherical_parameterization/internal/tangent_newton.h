@@ -236,12 +236,17 @@ public:
 
   // A Mobius step: the flow of the boost field c - (c . x) x for time 1 (each point slides
   // toward c/|c| along its great circle, tan(theta/2) shrinking by exp(-|c|)), plus t times
-  // the rest, carried along by the differential of that conformal map.
+  // the rest, carried along by the differential of that conformal map (which scales the
+  // tangent plane by sin(theta) / sin(theta0)). Without trigonometric functions: with
+  // P = 1 + cos(theta0), M = 1 - cos(theta0) and q = exp(-2|c|), tan^2(theta0/2) = M / P gives
+  // cos(theta) = (P - q M) / (P + q M) and sin(theta) = 2 exp(-|c|) sin(theta0) / (P + q M),
+  // whose denominator is at least 2 min(1, q) (the trigonometric version took 2.7 s of the
+  // 18 s of CPU time of horse with Tutte weights, its trial steps' residuals 0.5 s).
   static void boost_trial(const Positions& x, const Eigen::Vector3d& c, const Positions& rest, double t,
                           Positions& trial)
   {
     const double length = c.norm();
-    const double decay = std::exp(-length);
+    const double decay = std::exp(-length), q = decay * decay;
     for(std::size_t i = 0; i < x.size(); ++i)
     {
       Eigen::Vector3d y = x[i], r = rest[i];
@@ -254,13 +259,13 @@ public:
         if(sin0 > 0)
         {
           e /= sin0;
-          const double theta0 = std::atan2(sin0, cos0);
-          const double theta = 2 * std::atan(std::tan(0.5 * theta0) * decay);
-          const Eigen::Vector3d along0 = std::cos(theta0) * e - std::sin(theta0) * u;
-          const Eigen::Vector3d along = std::cos(theta) * e - std::sin(theta) * u;
+          const double P = 1 + cos0, M = 1 - cos0, denominator = P + q * M;
+          const double cos1 = (P - q * M) / denominator, scale = 2 * decay / denominator, sin1 = scale * sin0;
+          const Eigen::Vector3d along0 = cos0 * e - sin0 * u;
+          const Eigen::Vector3d along = cos1 * e - sin1 * u;
           const Eigen::Vector3d across = u.cross(e);
-          r = (std::sin(theta) / sin0) * (r.dot(along0) * along + r.dot(across) * across);
-          y = std::cos(theta) * u + std::sin(theta) * e;
+          r = scale * (r.dot(along0) * along + r.dot(across) * across);
+          y = cos1 * u + sin1 * e;
         }
       }
       trial[i] = (y + t * r).normalized();
