@@ -176,6 +176,55 @@ static void test_mobius_step(const std::string& file)
   SMSP_CHECK(std::abs(mobius_slope - plain_slope) <= 1e-4 * std::abs(plain_slope), file << ": same slope");
 }
 
+// The boost of a Mobius step against an independent form of the same conformal map, evaluated
+// in long double on the direction of the point: the stereographic projection from -u
+// (u = c / |c|), scaled by exp(-|c|), projected back; and its differential on the rest of the step against central differences
+// of that map (for boosts of at most 5: longer ones expand the sphere near -u by more than
+// exp(5)). Points near both poles, boosts from 1e-6 to 40.
+static void test_boost_closed_form()
+{
+  typedef SMSP::internal::Tangent_newton<SMSP::Multilevel_solver<>::Linear_solver> Newton;
+  typedef Eigen::Matrix<long double, 3, 1> Long;
+  auto boosted = [](const Long& y, const Eigen::Vector3d& c) {
+    const Long u = c.cast<long double>().normalized();
+    const Long p = std::exp(-(long double)c.norm()) * (y - y.dot(u) * u) / (1 + y.dot(u));
+    return Long((2 * p + (1 - p.squaredNorm()) * u) / (1 + p.squaredNorm()));
+  };
+  auto trial = [](const Eigen::Vector3d& y, const Eigen::Vector3d& c, const Eigen::Vector3d& r, double t) {
+    SMSP::internal::Positions out(1);
+    Newton::boost_trial(SMSP::internal::Positions(1, y), c, SMSP::internal::Positions(1, r), t, out);
+    return out[0];
+  };
+  std::mt19937 random(7);
+  std::normal_distribution<double> normal;
+  auto unit = [&] { return Eigen::Vector3d(normal(random), normal(random), normal(random)).normalized(); };
+  const double lengths[8] = {1e-6, 1e-3, 0.1, 0.5, 1, 2, 5, 40};
+  double point_error = 0, differential_error = 0;
+  for(int k = 0; k < 2000; ++k)
+  {
+    const Eigen::Vector3d c = lengths[k % 8] * unit();
+    Eigen::Vector3d y = unit();
+    if(k % 5 == 1) y = (c.normalized() + 1e-3 * unit()).normalized();   // near u
+    if(k % 5 == 2) y = (-c.normalized() + 1e-3 * unit()).normalized();  // near -u
+    Eigen::Vector3d r = unit();
+    r -= r.dot(y) * y;
+    const Long yl = y.cast<long double>(), rl = r.cast<long double>();
+    point_error = (std::max)(point_error, double((trial(y, c, r, 0.).cast<long double>() - boosted(yl.normalized(), c)).norm()));
+    if(lengths[k % 8] > 5) continue;
+    // d/dt of the trial at t = 0 is the rest carried along by the map.
+    const double h = 1e-6;
+    const Eigen::Vector3d carried = (trial(y, c, r, h) - trial(y, c, r, -h)) / (2 * h);
+    const long double hl = 1e-8L;
+    const Long expected = (boosted((yl + hl * rl).normalized(), c) - boosted((yl - hl * rl).normalized(), c)) / (2 * hl);
+    differential_error = (std::max)(differential_error, double((carried.cast<long double>() - expected).norm()
+                                                               / (std::max)(1.L, expected.norm())));
+  }
+  std::cout << "boost in closed form: largest difference " << point_error << " from the stereographic form, "
+            << differential_error << " (relative) in the differential" << std::endl;
+  SMSP_CHECK(point_error <= 1e-12, "the closed-form boost is the conformal map");
+  SMSP_CHECK(differential_error <= 1e-6, "the rest of the step is carried by the differential of the boost");
+}
+
 // Refreezing: guarded steps with and without it, from a valid start far from a solution; every
 // step taken lowers the merit and keeps every face positive, and with refreezing some steps are
 // taken only after it.
@@ -540,6 +589,7 @@ int main()
   test_block_ldlt();
   test_pattern_reuse();
 
+  test_boost_closed_form();
   test_mobius_step("data/dragknob.off");
   test_mobius_step("data/spot.off");
   for(SMSP::Weight_type w : {SMSP::Weight_type::TUTTE, SMSP::Weight_type::INVERSE_LENGTH})

@@ -240,8 +240,12 @@ public:
   // tangent plane by sin(theta) / sin(theta0)). Without trigonometric functions: with
   // P = 1 + cos(theta0), M = 1 - cos(theta0) and q = exp(-2|c|), tan^2(theta0/2) = M / P gives
   // cos(theta) = (P - q M) / (P + q M) and sin(theta) = 2 exp(-|c|) sin(theta0) / (P + q M),
-  // whose denominator is at least 2 min(1, q) (the trigonometric version took 2.7 s of the
-  // 18 s of CPU time of horse with Tutte weights, its trial steps' residuals 0.5 s).
+  // whose denominator is at least 2 min(1, q). The smaller of P and M is taken as
+  // sin^2(theta0) over the other, from the direction of x_i alone: near -c/|c|, where the map
+  // expands by up to exp(|c|), 1 + cos(theta0) itself would lose the digits that a position off
+  // the unit sphere by one rounding moves (a boost of 5 then moved such points by 2e-9). (With
+  // atan2, tan, atan, sin and cos, these trial steps took 2.7 s of CPU time on horse with Tutte
+  // weights, their residuals 0.5 s; now 0.8 s.)
   static void boost_trial(const Positions& x, const Eigen::Vector3d& c, const Positions& rest, double t,
                           Positions& trial)
   {
@@ -253,13 +257,18 @@ public:
       if(length > 0)
       {
         const Eigen::Vector3d u = c / length;
-        const double cos0 = u.dot(y);
+        double cos0 = u.dot(y);
         Eigen::Vector3d e = y - cos0 * u;
-        const double sin0 = e.norm();
+        double sin0 = e.norm();
         if(sin0 > 0)
         {
           e /= sin0;
-          const double P = 1 + cos0, M = 1 - cos0, denominator = P + q * M;
+          const double radius = std::sqrt(cos0 * cos0 + sin0 * sin0);
+          cos0 /= radius;
+          sin0 /= radius;
+          const double P = cos0 >= 0 ? 1 + cos0 : sin0 * sin0 / (1 - cos0);
+          const double M = cos0 >= 0 ? sin0 * sin0 / (1 + cos0) : 1 - cos0;
+          const double denominator = P + q * M;
           const double cos1 = (P - q * M) / denominator, scale = 2 * decay / denominator, sin1 = scale * sin0;
           const Eigen::Vector3d along0 = cos0 * e - sin0 * u;
           const Eigen::Vector3d along = cos1 * e - sin1 * u;
