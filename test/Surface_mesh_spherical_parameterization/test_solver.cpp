@@ -178,9 +178,9 @@ static void test_mobius_step(const std::string& file)
 
 // The boost of a Mobius step against an independent form of the same conformal map, evaluated
 // in long double on the direction of the point: the stereographic projection from -u
-// (u = c / |c|), scaled by exp(-|c|), projected back; and its differential on the rest of the step against central differences
-// of that map (for boosts of at most 5: longer ones expand the sphere near -u by more than
-// exp(5)). Points near both poles, boosts from 1e-6 to 40.
+// (u = c / |c|), scaled by exp(-|c|), projected back; and its differential on the rest of the
+// step against central differences of that map (for boosts of at most 5: longer ones expand
+// the sphere near -u by more than exp(5)). Points near both poles, boosts from 1e-6 to 40.
 static void test_boost_closed_form()
 {
   typedef SMSP::internal::Tangent_newton<SMSP::Multilevel_solver<>::Linear_solver> Newton;
@@ -209,7 +209,8 @@ static void test_boost_closed_form()
     Eigen::Vector3d r = unit();
     r -= r.dot(y) * y;
     const Long yl = y.cast<long double>(), rl = r.cast<long double>();
-    point_error = (std::max)(point_error, double((trial(y, c, r, 0.).cast<long double>() - boosted(yl.normalized(), c)).norm()));
+    const Long moved = trial(y, c, r, 0.).cast<long double>();
+    point_error = (std::max)(point_error, double((moved - boosted(yl.normalized(), c)).norm()));
     if(lengths[k % 8] > 5) continue;
     // d/dt of the trial at t = 0 is the rest carried along by the map.
     const double h = 1e-6;
