@@ -242,11 +242,8 @@ public:
   // cos(theta) = (P - q M) / (P + q M) and sin(theta) = 2 exp(-|c|) sin(theta0) / (P + q M),
   // whose denominator is at least 2 min(1, q). The smaller of P and M is taken as
   // sin^2(theta0) over the other, from the direction of x_i alone: near -c/|c|, where the map
-  // expands by up to exp(|c|), 1 + cos(theta0) itself would lose the digits that a position off
-  // the unit sphere by one rounding moves (a boost of 5 then moved such points by up to 5.6e-10
-  // in test_solver, instead of 1.6e-13). (With
-  // atan2, tan, atan, sin and cos, these trial steps took 2.7 s of CPU time on horse with Tutte
-  // weights, their residuals 0.5 s; now 0.8 s.)
+  // expands by up to exp(|c|), 1 + cos(theta0) itself would lose its leading digits. Trig
+  // functions here took 2.7 s of horse's 18 s of CPU time (see the manual).
   static void boost_trial(const Positions& x, const Eigen::Vector3d& c, const Positions& rest, double t,
                           Positions& trial)
   {
