@@ -116,9 +116,10 @@ public:
   double& growth() { return m_growth; }
 
   /// the growth of a second hierarchy solved at the same time, on a second thread (default 3;
-  /// 0, or the value of `growth()`, for none). The levels of the two are different meshes, and
-  /// where the Newton steps of one crawl, those of the other often do not (armadillo_loop1 with
-  /// Tutte weights: not converged in 1,200 s with growth 2, converged in 62 s with growth 3).
+  /// 0 for none; none either where its levels are those of `growth()`). The levels of the two
+  /// are different meshes, and where the Newton steps of one crawl, those of the other often do
+  /// not (armadillo_loop1 with Tutte weights: not converged in 1,200 s with growth 2, converged
+  /// in 62 s with growth 3).
   /// Each solve counts its work (per level, its vertices times the factorizations, plus a
   /// thirtieth of them per trial step of a line search and per relaxation sweep) and stops
   /// once it has done more than the other needed to converge. The result is the converged
@@ -159,7 +160,18 @@ public:
   // converged one of least work (see second_growth()).
   Solver_report solve_rings(std::vector<internal::Collapse_hierarchy::Ring> rings, internal::Positions& x)
   {
-    if(!(m_second_growth > 0) || m_second_growth == m_growth) return solve_alone(std::move(rings), x);
+    const std::size_t n = rings.size();
+    internal::Collapse_hierarchy hierarchy(std::move(rings));
+    if(n < 4 || !hierarchy.simplify())
+    {
+      Solver_report r;
+      r.status = ERROR_INVALID_PARAMETER;  // not a sphere triangulation
+      return r;
+    }
+    // The same levels make the same solve (double cone: 4, 12, 40, 152, 602 and 1,202 vertices
+    // with growth 2 and 3): then one thread suffices.
+    if(!(m_second_growth > 0) || solved_levels(hierarchy, m_second_growth) == solved_levels(hierarchy, m_growth))
+      return solve_alone(std::move(hierarchy), x);
     internal::Hierarchy_race race(m_options);
     Multilevel_solver first(*this), second(*this);
     second.m_growth = m_second_growth;
@@ -175,10 +187,10 @@ public:
     internal::Positions y;
     Solver_report r[2];
     std::exception_ptr error[2];
-    auto run = [&](int k, std::vector<internal::Collapse_hierarchy::Ring> rk, internal::Positions& xk) {
+    auto run = [&](int k, internal::Collapse_hierarchy hk, internal::Positions& xk) {
       try
       {
-        r[k] = (k == 0 ? first : second).solve_alone(std::move(rk), xk);
+        r[k] = (k == 0 ? first : second).solve_alone(std::move(hk), xk);
         if(r[k].status == OK) race.converged(k);
       }
       catch(...)
@@ -187,8 +199,8 @@ public:
         race.cancel();
       }
     };
-    std::thread thread(run, 1, rings, std::ref(y));
-    run(0, std::move(rings), x);
+    std::thread thread(run, 1, hierarchy, std::ref(y));
+    run(0, std::move(hierarchy), x);
     thread.join();
     for(int k = 0; k < 2; ++k)
       if(error[k]) std::rethrow_exception(error[k]);
@@ -206,14 +218,14 @@ private:
   // The hierarchy solved with unguarded finishes; if that ends short of the tolerance before
   // the limits, once more without them (dragknob with cotangent weights: residual 7.6e-3 with
   // them, certified without), the converged result kept. The limits cover both runs.
-  Solver_report solve_alone(std::vector<internal::Collapse_hierarchy::Ring> rings, internal::Positions& x)
+  Solver_report solve_alone(internal::Collapse_hierarchy hierarchy, internal::Positions& x)
   {
     internal::Stop_condition stop(m_options);
     if(m_race) stop.set_abort([this] { return m_race->lost(m_race_index); });
     stop.start();
-    std::vector<internal::Collapse_hierarchy::Ring> copy = rings;
+    internal::Collapse_hierarchy copy = hierarchy;
     m_unguarded = true;
-    Solver_report r = solve_hierarchy(std::move(rings), x, stop, Solver_report());
+    Solver_report r = solve_hierarchy(std::move(hierarchy), x, stop, Solver_report());
     if(r.status != ERROR_NOT_CONVERGED || r.cancelled) return r;
     Solver_report counts;
     copy_counts(r, counts);
@@ -261,17 +273,11 @@ private:
   }
 
   // One coarse-to-fine solve; `r` holds the counts of an earlier run, for the limits.
-  Solver_report solve_hierarchy(std::vector<internal::Collapse_hierarchy::Ring> rings, internal::Positions& x,
+  Solver_report solve_hierarchy(internal::Collapse_hierarchy hierarchy, internal::Positions& x,
                                 internal::Stop_condition& stop, Solver_report r)
   {
     typedef std::chrono::steady_clock Clock;
-    const std::size_t n = rings.size();
-    internal::Collapse_hierarchy hierarchy(std::move(rings));
-    if(n < 4 || !hierarchy.simplify())
-    {
-      r.status = ERROR_INVALID_PARAMETER;  // not a sphere triangulation
-      return r;
-    }
+    const std::size_t n = hierarchy.number_of_rings();
     x.assign(n, Eigen::Vector3d::Zero());
     std::vector<Index> level_vertices, level_index;
     // Level weights blend uniform weights (t = 0, on the tetrahedron) into the given ones
@@ -311,8 +317,7 @@ private:
         for(std::size_t rec = records.first; rec < records.second; ++rec)
           relax_vertex(hierarchy, hierarchy.removed_vertex(rec), x);
       const bool finest = k == 0;
-      if(r.cancelled || (!finest && double(hierarchy.number_of_vertices()) < m_growth * double(solved)))
-        continue;
+      if(r.cancelled || !is_solved_level(m_growth, hierarchy.number_of_vertices(), solved, finest)) continue;
       s = level_system();
       gather(level_vertices, x, xl);
       level.vertices = s.n;
@@ -366,6 +371,28 @@ private:
   }
 
   typedef internal::Collapse_hierarchy::Index Index;
+
+  // A level of a hierarchy of growth `growth` is solved by Newton if it has grown by that factor
+  // since the last one solved (`solved` vertices), and on the input mesh.
+  static bool is_solved_level(double growth, std::size_t vertices, std::size_t solved, bool finest)
+  {
+    return finest || double(vertices) >= growth * double(solved);
+  }
+
+  // The sizes of the levels that a hierarchy of growth `growth` solves, from the simplified
+  // `hierarchy` (the tetrahedron).
+  static std::vector<std::size_t> solved_levels(const internal::Collapse_hierarchy& hierarchy, double growth)
+  {
+    std::vector<std::size_t> sizes(1, hierarchy.number_of_vertices());
+    std::size_t vertices = sizes.back();
+    for(std::size_t k = hierarchy.number_of_rounds(); k-- > 0;)
+    {
+      const auto records = hierarchy.round_records(k);
+      vertices += records.second - records.first;
+      if(is_solved_level(growth, vertices, sizes.back(), k == 0)) sizes.push_back(vertices);
+    }
+    return sizes;
+  }
 
   static void copy_counts(const Solver_report& from, Solver_report& to)
   {

@@ -39,6 +39,7 @@ public:
       m_mark2(m_rings.size(), 0), m_active_count(m_rings.size())
   {}
 
+  std::size_t number_of_rings() const { return m_rings.size(); }  // the vertices of the input mesh
   std::size_t number_of_vertices() const { return m_active_count; }
   std::size_t number_of_rounds() const { return m_round_end.size(); }
   const Ring& ring(Index v) const { return m_rings[v]; }
