@@ -26,6 +26,9 @@ foreach(t test_validation test_weights test_certificate test_solver test_hard_in
   target_compile_definitions(${t} PRIVATE SMSP_SHARED_MESHES_DEFAULT="${SMSP_SHARED_MESHES}")
   # Checks stay on in Release; the package's own code keeps its release settings.
 endforeach()
+if(SMSP_SANITIZE)
+  target_compile_definitions(test_hard_inputs PRIVATE SMSP_SANITIZED_BUILD)
+endif()
 
 # The command-line tool: exit code and one-line reason, on bundled inputs.
 set(tool $<TARGET_FILE:spherical_parameterize>)

@@ -5,6 +5,7 @@
 #include <CGAL/boost/graph/generators.h>
 
 #include <cmath>
+#include <vector>
 
 namespace SMSP = CGAL::Surface_mesh_spherical_parameterization;
 typedef Mesh::Vertex_index V;
@@ -68,7 +69,16 @@ int main()
     SMSP_CHECK(r.is_valid() || r.status == SMSP::ERROR_NOT_CONVERGED, "double cone: converged or says it did not");
     SMSP_CHECK(r.solver.sweeps <= 5020 && r.certificate.faces == 2400, "double cone: bounded, certificate computed");
     // Coarse to fine, the valence-1200 vertices are built up level by level: certified.
-    for(SMSP::Weight_type w : {SMSP::Weight_type::TUTTE, SMSP::Weight_type::COTANGENT, SMSP::Weight_type::AUTHALIC})
+    std::vector<SMSP::Weight_type> cone_weights = {SMSP::Weight_type::TUTTE};
+#ifdef SMSP_SANITIZED_BUILD
+    // Under the sanitizers, this test took 649 s in CI with these two, 46 s without them; the
+    // Release build of the same CI run checks them.
+    std::cout << "double cone, multilevel, cotangent and authalic weights: not run in the sanitized build" << std::endl;
+#else
+    cone_weights.push_back(SMSP::Weight_type::COTANGENT);
+    cone_weights.push_back(SMSP::Weight_type::AUTHALIC);
+#endif
+    for(SMSP::Weight_type w : cone_weights)
     {
       const SMSP::Parameterization_result m =
         SMSP::parameterize(cone, spm, SMSP::weight_type(w, SMSP::nonlinear_solver(SMSP::Multilevel_solver<>())));
