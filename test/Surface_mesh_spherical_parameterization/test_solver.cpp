@@ -486,6 +486,13 @@ static void test_block_ldlt()
     SMSP_CHECK(scalar.info() == Eigen::Success && difference <= 1e-9, "Block_LDLT: grid, relative difference " << difference);
     SMSP_CHECK(std::thread::hardware_concurrency() < 2 || ldlt.rows_on_second_thread() > 0,
                "Block_LDLT: the grid is factored on two threads");
+    // The supernodes and the order of the sums do not depend on the threads: the same bits.
+    SMSP::Block_LDLT one_thread;
+    one_thread.parallel_blocks() = 2 * n;
+    one_thread.analyzePattern(A);
+    one_thread.factorize(A);
+    SMSP_CHECK(one_thread.rows_on_second_thread() == 0 && one_thread.info() == Eigen::Success
+               && one_thread.solve(b) == ldlt.solve(b), "Block_LDLT: grid, the same solution on one thread");
 #ifdef CGAL_METIS_ENABLED
     SMSP::Block_LDLT nested;
     nested.nested_dissection_blocks() = n;

@@ -12,14 +12,15 @@
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseCore>
 #ifdef CGAL_METIS_ENABLED
+#include <iostream>  // used by Eigen/MetisSupport
 #include <Eigen/MetisSupport>  // includes metis.h
 #endif
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstddef>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -33,16 +34,18 @@ namespace Surface_mesh_spherical_parameterization {
 /// The analysis pairs each column with the next one when both have the same pattern (the two
 /// tangent unknowns of a vertex in the Newton systems); a column left single is padded with an
 /// unknown of its own (diagonal 1, no coupling). The blocks are ordered by Eigen's approximate
-/// minimum degree ordering, and factored row by row as in `Eigen::SimplicialLDLT`, with 2x2
-/// blocks in place of numbers and 2x2 pivots: a quarter of the index work and of the ordering
-/// graph for the same arithmetic. No pivoting: the factorization fails (`Eigen::NumericalIssue`)
-/// on a singular or non-finite pivot block. The lower triangle of the matrix is read. Matrices
-/// of at least 10,000 blocks are factored on two threads where the machine has two cores.
+/// minimum degree ordering, and factored by supernodes (runs of block columns whose structures
+/// nest, stored as dense panels), with 2x2 pivots: each panel is updated by its descendants and
+/// factored with Eigen's dense matrix products. No pivoting: the factorization fails
+/// (`Eigen::NumericalIssue`) on a singular or non-finite pivot block. The lower triangle of the
+/// matrix is read. Matrices of at least 10,000 blocks are factored on two threads where the
+/// machine has two cores, with the same result to the bit as on one.
 ///
 /// Compiled with METIS (`CGAL_METIS_ENABLED`, which linking `CGAL::METIS_support` defines),
 /// block graphs of at least `nested_dissection_blocks()` blocks are ordered by METIS's nested
 /// dissection (`Eigen::MetisOrdering`) instead: on the Newton matrix of the 134,345-vertex
-/// `igea.off`, a factorization then takes 1.3 s instead of 5.1 s.
+/// `igea.off`, a factorization then takes 0.5 s on two threads (row by row, as before the
+/// supernodes: 1.3 s, and 5.1 s after AMD).
 class Block_LDLT
 {
 public:
@@ -75,23 +78,25 @@ public:
       m_info = Eigen::InvalidInput;  // not the pattern analyzed
       return;
     }
-    const Index nb = static_cast<Index>(m_first.size());
-    std::fill(m_values.begin(), m_values.end(), 0.);
-    for(Index k = 0; k < nb; ++k)
-      if(m_second[m_old_block[k]] < 0) m_values[4 * (m_upper_rows.size() + k) + 3] = 1;  // the padding unknown
+    std::fill(m_panel.begin(), m_panel.begin() + m_panel_start.back(), 0.);
+    for(Offset p : m_padding) m_panel[p] = 1;  // the padding unknowns
     const double* v = A.valuePtr();
     for(std::size_t q = 0; q < m_target.size(); ++q)
-    {
-      if(m_target[q][0] >= 0) m_values[m_target[q][0]] = v[q];
-      if(m_target[q][1] >= 0) m_values[m_target[q][1]] = v[q];
-    }
+      if(m_target[q] >= 0) m_panel[m_target[q]] = v[q];
+    for(const auto& mirror : m_mirror) m_panel[mirror.second] = v[mirror.first];
     m_info = numeric() ? Eigen::Success : Eigen::NumericalIssue;
   }
 
   /// the number of block rows that the last analysis gave to a second thread: matrices of at
   /// least 10,000 blocks are factored on two threads where the machine has two cores, two
   /// sets of subtrees of the elimination tree at once, then the rows above them (0: one thread).
-  std::size_t rows_on_second_thread() const { return m_schedule[1].size(); }
+  std::size_t rows_on_second_thread() const
+  {
+    std::size_t rows = 0;
+    if(two_threads())
+      for(Index S : m_supernode_schedule[1]) rows += width(S);
+    return rows;
+  }
 
   /// the number of blocks from which a matrix is factored on two threads where the machine has
   /// two cores; 10,000 by default, to read or change before `analyzePattern()`.
@@ -114,33 +119,49 @@ public:
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const
   {
     const Index nb = static_cast<Index>(m_first.size());
-    Blocks_2 c(nb);
+    const Index ns = static_cast<Index>(m_supernode_start.size()) - 1;
+    Eigen::VectorXd c(2 * Eigen::Index(nb)), below;
     for(Index k = 0; k < nb; ++k)
     {
       const Index J = m_old_block[k];
-      c[k] = Eigen::Vector2d(b[m_first[J]], m_second[J] >= 0 ? b[m_second[J]] : 0.);
+      c.segment<2>(2 * k) = Eigen::Vector2d(b[m_first[J]], m_second[J] >= 0 ? b[m_second[J]] : 0.);
     }
-    for(Index j = 0; j < nb; ++j)
-      for(Offset p = m_col_start[j]; p < m_col_start[j] + m_col_count[j]; ++p) c[m_row[p]] -= m_factor[p] * c[j];
-    for(Index j = 0; j < nb; ++j) c[j] = m_pivot_inverse[j] * c[j];
-    for(Index j = nb; j-- > 0;)
-      for(Offset p = m_col_start[j]; p < m_col_start[j] + m_col_count[j]; ++p)
-        c[j] -= m_factor[p].transpose() * c[m_row[p]];
+    // L is unit lower triangular, its panels' diagonal blocks stored as such (see factor_supernode()).
+    for(Index S = 0; S < ns; ++S)
+    {
+      const Panel L = panel(S);
+      const Index w = width(S), r = rows_below(S);
+      auto x = c.segment(2 * Eigen::Index(m_supernode_start[S]), 2 * w);
+      if(w > 1) L.topRows(2 * w).triangularView<Eigen::UnitLower>().solveInPlace(x);
+      below.noalias() = L.bottomRows(2 * r) * x;
+      for(Index k = 0; k < r; ++k) c.segment<2>(2 * Eigen::Index(below_row(S, k))) -= below.segment<2>(2 * k);
+    }
+    for(Index j = 0; j < nb; ++j) c.segment<2>(2 * j) = m_pivot_inverse[j] * c.segment<2>(2 * j);
+    for(Index S = ns; S-- > 0;)
+    {
+      const Panel L = panel(S);
+      const Index w = width(S), r = rows_below(S);
+      auto x = c.segment(2 * Eigen::Index(m_supernode_start[S]), 2 * w);
+      below.resize(2 * r);
+      for(Index k = 0; k < r; ++k) below.segment<2>(2 * k) = c.segment<2>(2 * Eigen::Index(below_row(S, k)));
+      x.noalias() -= L.bottomRows(2 * r).transpose() * below;
+      if(w > 1) L.topRows(2 * w).triangularView<Eigen::UnitLower>().transpose().solveInPlace(x);
+    }
     Eigen::VectorXd x(b.size());
     for(Index k = 0; k < nb; ++k)
     {
       const Index J = m_old_block[k];
-      x[m_first[J]] = c[k][0];
-      if(m_second[J] >= 0) x[m_second[J]] = c[k][1];
+      x[m_first[J]] = c[2 * k];
+      if(m_second[J] >= 0) x[m_second[J]] = c[2 * k + 1];
     }
     return x;
   }
 
 private:
   typedef int Index;            // of columns, blocks and entries, as in Eigen::SparseMatrix<double>
-  typedef std::ptrdiff_t Offset;  // of the blocks of the factor
+  typedef std::ptrdiff_t Offset;  // of the entries of the panels
   typedef std::vector<Eigen::Matrix2d, Eigen::aligned_allocator<Eigen::Matrix2d> > Blocks;
-  typedef std::vector<Eigen::Vector2d, Eigen::aligned_allocator<Eigen::Vector2d> > Blocks_2;
+  typedef Eigen::Map<Eigen::MatrixXd> Panel;  // of a supernode: its columns, rows and rows below
 
   // A itself if its storage is compressed (CGAL::Eigen_sparse_matrix gives such), else a
   // compressed copy: the entries are addressed by their index in the compressed arrays.
@@ -272,41 +293,62 @@ private:
       for(Index p = m_graph_start[J]; p < m_graph_start[J + 1]; ++p)
         if(m_new_block[m_graph_rows[p]] < j) m_upper_rows.push_back(m_new_block[m_graph_rows[p]]);
       m_upper_start[j + 1] = static_cast<Index>(m_upper_rows.size());
-      std::sort(m_upper_rows.begin() + m_upper_start[j], m_upper_rows.end());  // for map_entries()
+      std::sort(m_upper_rows.begin() + m_upper_start[j], m_upper_rows.end());
     }
-    m_values.assign(4 * (m_upper_rows.size() + nb), 0.);
   }
 
-  // For every stored entry of the lower triangle of A, the places in m_values (upper blocks,
-  // then the diagonal blocks, 4 numbers each, column-major) that receive it.
+  // For every stored entry of the lower triangle of A, its place in the panels (m_target; -1
+  // for none); the entries off the diagonal of a diagonal block go to the mirror place too.
+  // The entries are taken by the supernode that holds them, whose rows are then placed by a
+  // dense map.
   void map_entries(const Matrix& A)
   {
-    const Index diagonal = static_cast<Index>(m_upper_rows.size());
     const int* outer = A.outerIndexPtr();
     const int* inner = A.innerIndexPtr();
-    m_target.assign(A.nonZeros(), {-1, -1});
+    const Index nb = static_cast<Index>(m_first.size()), ns = static_cast<Index>(m_supernode_start.size()) - 1;
+    m_target.assign(A.nonZeros(), -1);
+    m_mirror.clear();
+    std::vector<Index> start(ns + 1, 0), entries, column;
+    auto holder = [&](Index c, Index q) {
+      return m_supernode[(std::min)(m_new_block[m_block[c]], m_new_block[m_block[inner[q]]])];
+    };
     for(Index c = 0; c < A.cols(); ++c)
-    {
-      const Index jc = m_new_block[m_block[c]];
       for(Index q = outer[c]; q < outer[c + 1]; ++q)
-      {
-        const Index r = inner[q];
-        if(r < c) continue;  // the lower triangle is read
-        const Index ir = m_new_block[m_block[r]];
-        const Index along_r = m_slot[r] + 2 * m_slot[c], along_c = m_slot[c] + 2 * m_slot[r];
-        if(ir == jc)
+        if(inner[q] >= c) ++start[holder(c, q) + 1];  // the lower triangle is read
+    for(Index S = 0; S < ns; ++S) start[S + 1] += start[S];
+    entries.resize(start[ns]);
+    column.resize(start[ns]);
+    std::vector<Index> next(start.begin(), start.end() - 1);
+    for(Index c = 0; c < A.cols(); ++c)
+      for(Index q = outer[c]; q < outer[c + 1]; ++q)
+        if(inner[q] >= c)
         {
-          m_target[q][0] = 4 * (diagonal + jc) + along_r;
-          if(r != c) m_target[q][1] = 4 * (diagonal + jc) + along_c;
-          continue;
+          const Index k = next[holder(c, q)]++;
+          entries[k] = q;
+          column[k] = c;
         }
-        // The upper block (i, j) holds (r, c) if the block of r comes first, else (c, r).
-        const Index i = (std::min)(ir, jc), j = (std::max)(ir, jc);
-        const Index* rows = m_upper_rows.data();
-        const Index p = static_cast<Index>(std::lower_bound(rows + m_upper_start[j], rows + m_upper_start[j + 1], i) - rows);
-        m_target[q][0] = 4 * p + (ir < jc ? along_r : along_c);
+    std::vector<Index> place(nb, 0);
+    for(Index S = 0; S < ns; ++S)
+    {
+      const Index first = m_supernode_start[S], w = width(S);
+      for(Index k = 0; k < w; ++k) place[first + k] = k;
+      for(Index k = 0; k < rows_below(S); ++k) place[below_row(S, k)] = w + k;
+      for(Index k = start[S]; k < start[S + 1]; ++k)
+      {
+        const Index q = entries[k], c = column[k], r = inner[q];
+        const Index ir = m_new_block[m_block[r]], jc = m_new_block[m_block[c]];
+        // Block (i, j), i >= j, of the lower triangle holds (r, c) if the block of r comes
+        // later, else (c, r).
+        const Index i = (std::max)(ir, jc), j = (std::min)(ir, jc);
+        m_target[q] = ir >= jc ? address(S, place[i], j, m_slot[r], m_slot[c])
+                               : address(S, place[i], j, m_slot[c], m_slot[r]);
+        if(ir == jc && r != c) m_mirror.emplace_back(q, address(S, place[i], j, m_slot[c], m_slot[r]));
       }
     }
+    m_padding.clear();
+    for(Index k = 0; k < nb; ++k)
+      if(m_second[m_old_block[k]] < 0)
+        m_padding.push_back(address(m_supernode[k], k - m_supernode_start[m_supernode[k]], k, 1, 1));
   }
 
   // Elimination tree and column counts of the factor (as in Eigen's SimplicialCholesky).
@@ -327,22 +369,21 @@ private:
           tag[i] = k;
         }
     }
-    m_col_start.assign(nb + 1, 0);
-    for(Index k = 0; k < nb; ++k) m_col_start[k + 1] = m_col_start[k] + m_col_count[k];
-    m_row.resize(m_col_start[nb]);
-    m_factor.resize(m_col_start[nb]);
+    m_pivot.resize(nb);
     m_pivot_inverse.resize(nb);
     schedule();
+    supernodes();
   }
 
-  // Splits the rows for two threads: two sets of disjoint subtrees of the elimination tree,
-  // of about equal work, and the rows above them (m_schedule[2]), factored after them. A row
-  // only reads and extends the columns of its descendants, so the two sets do not meet. The
-  // work of a column is taken as the square of its count.
+  // Splits the columns for two threads: two sets of disjoint subtrees of the elimination tree,
+  // of about equal work, and the columns above them (m_owner: 0, 1, or 2 above), factored after
+  // them. A column only reads its descendants, so the two sets do not meet. The work of a
+  // column is taken as the square of its count. The split does not depend on the threads used
+  // (see numeric()), so neither does the factor.
   void schedule()
   {
     const Index nb = static_cast<Index>(m_first.size());
-    for(auto& rows : m_schedule) rows.clear();
+    m_owner.assign(nb, 2);
     std::vector<double> work(nb);
     for(Index i = 0; i < nb; ++i) work[i] = double(m_col_count[i] + 1) * double(m_col_count[i] + 1);
     std::vector<double> subtree = work;
@@ -358,10 +399,6 @@ private:
         roots.push_back(i);
     double total = 0;
     for(Index r : roots) total += subtree[r];
-    auto one_thread = [&] {
-      for(Index i = 0; i < nb; ++i) m_schedule[2].push_back(i);
-    };
-    if(nb < m_parallel_blocks || std::thread::hardware_concurrency() < 2) return one_thread();
     // Subtrees are split off from the root down, the heaviest first, until the rows above them
     // would take half the work; kept is the frontier with the least estimated time: the rows
     // above plus the larger half of the frontier, at least its heaviest subtree.
@@ -386,9 +423,9 @@ private:
         best_frontier = frontier;
       }
     }
-    if(best > 0.9 * total) return one_thread();
+    if(best > 0.9 * total) return;
     // Greedy split of the kept frontier into two sets, the heaviest subtrees first.
-    std::vector<char> owner(nb, 2);
+    std::vector<char>& owner = m_owner;
     std::sort(best_frontier.begin(), best_frontier.end(), [&](Index u, Index v) { return subtree[u] > subtree[v]; });
     double bin[2] = {0, 0};
     for(Index r : best_frontier)
@@ -401,94 +438,265 @@ private:
     for(Index r : best_frontier) is_root[r] = 1;
     for(Index i = nb; i-- > 0;)  // parents come after their children
       if(!is_root[i]) owner[i] = m_parent[i] >= 0 ? owner[m_parent[i]] : char(2);
-    for(Index i = 0; i < nb; ++i) m_schedule[int(owner[i])].push_back(i);
   }
 
-  // Work space of one thread of the numeric factorization.
-  struct Rows_workspace
-  {
-    Blocks y;
-    std::vector<Index> tag, pattern;
-    explicit Rows_workspace(Index nb) : y(nb, Eigen::Matrix2d::Zero()), tag(nb, -1), pattern(nb) {}
-  };
-
-  // The rows `rows` of the factor (increasing), each from the rows above it in its subtree.
-  bool factor_rows(const std::vector<Index>& rows, Rows_workspace& w)
+  // Supernodes: runs of columns j, j + 1, ... in which each column's parent is the next, all of
+  // one set of schedule(). Each is stored as a dense panel (column-major): its columns, on its
+  // own rows and on the rows below its last column, which hold every row below of the others.
+  // Where the structures do not nest, the panel holds zeros: a run is extended while they are
+  // few (relaxed supernodes), which makes fewer and wider panels. Also the updates each panel
+  // receives from its descendants.
+  void supernodes()
   {
     const Index nb = static_cast<Index>(m_first.size());
-    const Index diagonal = static_cast<Index>(m_upper_rows.size());
-    Blocks& y = w.y;
-    std::vector<Index>& tag = w.tag;
-    std::vector<Index>& pattern = w.pattern;
-    for(Index k : rows)
+    m_supernode_start.clear();
+    m_supernode.assign(nb, 0);
+    double nonzeros = 0;  // of the run's columns below their diagonals
+    for(Index j = 0; j < nb; ++j)
     {
-      Index top = nb;
+      bool extend = j > 0 && m_parent[j - 1] == j && m_owner[j - 1] == m_owner[j];
+      if(extend)
+      {
+        const double w = double(j - m_supernode_start.back() + 1);
+        const double entries = w * (w - 1) / 2 + w * double(m_col_count[j]);
+        const double zeros = (entries - nonzeros - double(m_col_count[j])) / entries;
+        extend = zeros <= (w <= 4 ? 0.8 : w <= 16 ? 0.1 : 0.05);
+      }
+      if(!extend)
+      {
+        m_supernode_start.push_back(j);
+        nonzeros = 0;
+      }
+      nonzeros += double(m_col_count[j]);
+      m_supernode[j] = static_cast<Index>(m_supernode_start.size()) - 1;
+    }
+    const Index ns = static_cast<Index>(m_supernode_start.size());
+    m_supernode_start.push_back(nb);
+    m_below_start.assign(ns + 1, 0);
+    for(Index S = 0; S < ns; ++S) m_below_start[S + 1] = m_below_start[S] + m_col_count[m_supernode_start[S + 1] - 1];
+    m_below_rows.resize(m_below_start[ns]);
+    // The rows of each last column, in increasing order: row k is in the columns that the
+    // upper entries of column k reach in the elimination tree.
+    std::vector<Offset> fill(m_below_start.begin(), m_below_start.end() - 1);
+    std::vector<Index> tag(nb);
+    for(Index k = 0; k < nb; ++k)
+    {
       tag[k] = k;
       for(Index p = m_upper_start[k]; p < m_upper_start[k + 1]; ++p)
-      {
-        Index i = m_upper_rows[p];
-        y[i] = Eigen::Map<const Eigen::Matrix2d>(&m_values[4 * p]);
-        Index len = 0;
-        for(; tag[i] != k; i = m_parent[i])
+        for(Index i = m_upper_rows[p]; tag[i] != k; i = m_parent[i])
         {
-          pattern[len++] = i;
           tag[i] = k;
+          if(i + 1 == m_supernode_start[m_supernode[i] + 1]) m_below_rows[fill[m_supernode[i]]++] = k;
         }
-        while(len > 0) pattern[--top] = pattern[--len];
-      }
-      Eigen::Matrix2d d = Eigen::Map<const Eigen::Matrix2d>(&m_values[4 * (diagonal + k)]);
-      for(; top < nb; ++top)
+    }
+    m_panel_start.assign(ns + 1, 0);
+    for(Index S = 0; S < ns; ++S)
+      m_panel_start[S + 1] = m_panel_start[S] + 4 * Offset(width(S)) * Offset(width(S) + rows_below(S));
+    if(m_panel.size() < std::size_t(m_panel_start[ns]))  // zeroed by factorize(), not copied
+    {
+      std::vector<double>().swap(m_panel);
+      m_panel.resize(m_panel_start[ns]);
+    }
+    // Supernode D updates S with its rows in S, a run of its rows below (first, last).
+    std::vector<Update> updates;
+    for(Index D = 0; D < ns; ++D)
+      for(Index k = 0; k < rows_below(D);)
       {
-        const Index i = pattern[top];
-        const Eigen::Matrix2d yi = y[i];
-        y[i].setZero();
-        const Offset end = m_col_start[i] + m_col_count[i];
-        for(Offset p = m_col_start[i]; p < end; ++p) y[m_row[p]].noalias() -= m_factor[p] * yi;
-        const Eigen::Matrix2d l = yi.transpose() * m_pivot_inverse[i];
-        d.noalias() -= l * yi;
-        m_row[end] = k;
-        m_factor[end] = l;
-        ++m_col_count[i];
+        const Index S = m_supernode[below_row(D, k)], first = k;
+        while(k < rows_below(D) && m_supernode[below_row(D, k)] == S) ++k;
+        updates.push_back(Update{D, first, k});
       }
-      d = 0.5 * (d + d.transpose()).eval();
-      const double det = d(0, 0) * d(1, 1) - d(0, 1) * d(1, 0);
-      if(!(std::isfinite(det) && det != 0)) return false;
-      m_pivot_inverse[k] << d(1, 1) / det, -d(0, 1) / det, -d(1, 0) / det, d(0, 0) / det;
+    m_update_start.assign(ns + 1, 0);
+    for(const Update& u : updates) ++m_update_start[m_supernode[below_row(u.source, u.first)] + 1];
+    for(Index S = 0; S < ns; ++S) m_update_start[S + 1] += m_update_start[S];
+    m_updates.resize(updates.size());
+    std::vector<Offset> next(m_update_start.begin(), m_update_start.end() - 1);
+    for(const Update& u : updates) m_updates[next[m_supernode[below_row(u.source, u.first)]]++] = u;  // by source
+    for(auto& list : m_supernode_schedule) list.clear();
+    for(Index S = 0; S < ns; ++S) m_supernode_schedule[int(m_owner[m_supernode_start[S]])].push_back(S);
+  }
+
+  Index width(Index S) const { return m_supernode_start[S + 1] - m_supernode_start[S]; }
+  Index rows_below(Index S) const { return static_cast<Index>(m_below_start[S + 1] - m_below_start[S]); }
+  Index below_row(Index S, Index k) const { return m_below_rows[m_below_start[S] + k]; }
+
+  // The panel of supernode S: 2 (width + rows below) rows, 2 width columns.
+  Panel panel(Index S) const
+  {
+    double* start = const_cast<double*>(m_panel.data()) + m_panel_start[S];
+    return Panel(start, 2 * Eigen::Index(width(S) + rows_below(S)), 2 * Eigen::Index(width(S)));
+  }
+
+  // The place of entry (a, b) of block (i, j), i >= j, in the panel of S, which holds column j
+  // and has block row i at `row`.
+  Offset address(Index S, Index row, Index j, Index a, Index b) const
+  {
+    const Offset height = 2 * Offset(width(S) + rows_below(S));
+    return m_panel_start[S] + (2 * Offset(j - m_supernode_start[S]) + b) * height + 2 * Offset(row) + a;
+  }
+
+  // Work space of one thread of the numeric factorization: the place of each row in the panel
+  // being factored, and matrices whose storage only grows.
+  struct Workspace
+  {
+    std::vector<Index> place;
+    std::vector<double> storage[3];
+    explicit Workspace(Index nb) : place(nb, 0) {}
+    Panel matrix(int k, Eigen::Index rows, Eigen::Index cols)
+    {
+      if(storage[k].size() < std::size_t(rows * cols)) storage[k].resize(rows * cols);
+      return Panel(storage[k].data(), rows, cols);
+    }
+  };
+
+  // The updates of supernode S by its descendants, then its dense factorization, column by
+  // column within runs of `run` columns, each run followed by one product for the columns
+  // after it. Products have at most 2 `run` terms, fewer than a cache block of Eigen's matrix
+  // product, so that the sums do not depend on the cache sizes of the machine.
+  bool factor_supernode(Index S, Workspace& ws)
+  {
+    const Index run = 16;
+    Panel P = panel(S);
+    const Index first = m_supernode_start[S], w = width(S), r = rows_below(S);
+    const Eigen::Index height = P.rows();
+    for(Index c = 0; c < w; ++c) ws.place[first + c] = c;
+    for(Index k = 0; k < r; ++k) ws.place[below_row(S, k)] = w + k;
+    for(Offset u = m_update_start[S]; u < m_update_start[S + 1]; ++u)
+    {
+      // Minus L(rows from first, D) D_D L(rows in S, D)^T, on the block lower triangle.
+      const Update& update = m_updates[u];
+      const Index D = update.source, wd = width(D), n1 = rows_below(D) - update.first, n2 = update.last - update.first;
+      const Panel L = panel(D);
+      const auto rows = L.middleRows(2 * Eigen::Index(wd + update.first), 2 * Eigen::Index(n1));
+      const Index* row = m_below_rows.data() + m_below_start[D] + update.first;  // n1 rows
+      Panel scaled = ws.matrix(0, 2 * n2, 2 * wd);
+      for(Index c = 0; c < wd; ++c)
+        scaled.middleCols<2>(2 * c).noalias() =
+          rows.topRows(2 * n2).middleCols<2>(2 * c).lazyProduct(m_pivot[m_supernode_start[D] + c]);
+      if(wd <= 4)
+      {
+        // Narrow sources (most of them): 2x2 blocks, without the overhead of a matrix product.
+        for(Index b = 0; b < n2; ++b)
+          for(Index a = b; a < n1; ++a)
+          {
+            Eigen::Matrix2d sum = rows.block<2, 2>(2 * a, 0) * scaled.block<2, 2>(2 * b, 0).transpose();
+            for(Index c = 1; c < wd; ++c)
+              sum.noalias() += rows.block<2, 2>(2 * a, 2 * c) * scaled.block<2, 2>(2 * b, 2 * c).transpose();
+            P.block<2, 2>(2 * Eigen::Index(ws.place[row[a]]), 2 * Eigen::Index(row[b] - first)) -= sum;
+          }
+        continue;
+      }
+      // Wide sources: products of runs of target columns, each on the rows from its first.
+      for(Index b0 = 0; b0 < n2; b0 += run)
+      {
+        const Index b1 = (std::min)(n2, b0 + run);
+        Panel product = ws.matrix(1, 2 * (n1 - b0), 2 * (b1 - b0));
+        product.setZero();
+        for(Index c = 0; c < wd; c += run)
+        {
+          const Index m = (std::min)(run, wd - c);
+          product.noalias() += rows.block(2 * b0, 2 * c, 2 * (n1 - b0), 2 * m)
+                               * scaled.block(2 * b0, 2 * c, 2 * (b1 - b0), 2 * m).transpose();
+        }
+        for(Index b = b0; b < b1; ++b)
+          for(Index a = b; a < n1; ++a)
+            P.block<2, 2>(2 * Eigen::Index(ws.place[row[a]]), 2 * Eigen::Index(row[b] - first)) -=
+              product.block<2, 2>(2 * (a - b0), 2 * (b - b0));
+      }
+    }
+    for(Index c0 = 0; c0 < w; c0 += run)
+    {
+      const Index c1 = (std::min)(w, c0 + run);
+      for(Index c = c0; c < c1; ++c)
+      {
+        Eigen::Matrix2d d = P.block<2, 2>(2 * c, 2 * c);
+        d = 0.5 * (d + d.transpose()).eval();
+        const double det = d(0, 0) * d(1, 1) - d(0, 1) * d(1, 0);
+        if(!(std::isfinite(det) && det != 0)) return false;
+        m_pivot[first + c] = d;
+        m_pivot_inverse[first + c] << d(1, 1) / det, -d(0, 1) / det, -d(1, 0) / det, d(0, 0) / det;
+        P(2 * c + 1, 2 * c) = 0;  // the diagonal block of L is the identity
+        // The column below the diagonal: A-values (L D) kept for the run's next columns, then L.
+        const Eigen::Index below = height - 2 * c - 2;
+        Panel column = ws.matrix(2, below, 2);
+        column = P.block(2 * c + 2, 2 * c, below, 2);
+        P.block(2 * c + 2, 2 * c, below, 2).noalias() = column.lazyProduct(m_pivot_inverse[first + c]);
+        for(Index e = c + 1; e < c1; ++e)
+          P.block(2 * e, 2 * e, height - 2 * e, 2).noalias() -=
+            P.block(2 * e, 2 * c, height - 2 * e, 2).lazyProduct(column.middleRows<2>(2 * (e - c - 1)).transpose());
+      }
+      if(c1 == w) break;
+      // The columns after the run, minus L(rows from c1, run) D_run L(c1 .. w, run)^T, by runs
+      // of columns, each on the rows from its first.
+      Panel scaled = ws.matrix(0, 2 * (w - c1), 2 * (c1 - c0));
+      for(Index c = c0; c < c1; ++c)
+        scaled.middleCols<2>(2 * (c - c0)).noalias() =
+          P.block(2 * c1, 2 * c, 2 * (w - c1), 2).lazyProduct(m_pivot[first + c]);
+      for(Index e0 = c1; e0 < w; e0 += run)
+      {
+        const Index e1 = (std::min)(w, e0 + run);
+        P.block(2 * e0, 2 * e0, height - 2 * e0, 2 * (e1 - e0)).noalias() -=
+          P.block(2 * e0, 2 * c0, height - 2 * e0, 2 * (c1 - c0))
+          * scaled.middleRows(2 * (e0 - c1), 2 * (e1 - e0)).transpose();
+      }
     }
     return true;
   }
 
-  // The factor, the two sets of subtrees of schedule() on two threads, then the rows above.
+  bool factor_supernodes(const std::vector<Index>& list, Workspace& ws)
+  {
+    for(Index S : list)
+      if(!factor_supernode(S, ws)) return false;
+    return true;
+  }
+
+  // The factor: the two sets of subtrees of schedule() (on two threads for matrices of at least
+  // parallel_blocks() blocks where the machine has two cores), then the columns above them.
+  // Each supernode is computed from its own entries and its descendants, in the same order
+  // whatever the thread, so the factor is the same to the bit on one thread or two.
   bool numeric()
   {
     const Index nb = static_cast<Index>(m_first.size());
-    std::fill(m_col_count.begin(), m_col_count.end(), 0);
-    Rows_workspace w(nb);
+    Workspace ws(nb);
     bool ok[2] = {true, true};
-    if(!m_schedule[0].empty() || !m_schedule[1].empty())
+    if(two_threads())
     {
-      Rows_workspace w1(nb);
-      std::thread second([&] { ok[1] = factor_rows(m_schedule[1], w1); });
-      ok[0] = factor_rows(m_schedule[0], w);
+      Workspace ws1(nb);
+      std::thread second([&] { ok[1] = factor_supernodes(m_supernode_schedule[1], ws1); });
+      ok[0] = factor_supernodes(m_supernode_schedule[0], ws);
       second.join();
-      std::fill(w.tag.begin(), w.tag.end(), -1);
     }
-    return ok[0] && ok[1] && factor_rows(m_schedule[2], w);
+    else
+      ok[0] = factor_supernodes(m_supernode_schedule[0], ws) && factor_supernodes(m_supernode_schedule[1], ws);
+    return ok[0] && ok[1] && factor_supernodes(m_supernode_schedule[2], ws);
   }
+
+  bool two_threads() const
+  {
+    return Index(m_first.size()) >= m_parallel_blocks && std::thread::hardware_concurrency() >= 2
+           && !m_supernode_schedule[0].empty() && !m_supernode_schedule[1].empty();
+  }
+
+  struct Update { Index source, first, last; };  // rows first .. last - 1 below the source
 
   Eigen::ComputationInfo m_info = Eigen::InvalidInput;
   Matrix m_compressed;
   std::vector<Index> m_first, m_second, m_block, m_slot, m_old_block, m_new_block;
   std::vector<Index> m_graph_start, m_graph_rows, m_upper_start, m_upper_rows;
-  std::vector<std::array<Index, 2> > m_target;
-  std::vector<double> m_values;
-  std::vector<Index> m_parent, m_col_count, m_row;
-  std::vector<Offset> m_col_start;
-  std::vector<Index> m_schedule[3];  // rows of the two threads, then the rows above them
+  std::vector<Offset> m_target;                          // of each entry of A in m_panel
+  std::vector<std::pair<Index, Offset> > m_mirror;       // second places of entries of A
+  std::vector<Offset> m_padding;                         // of the diagonals of padding unknowns
+  std::vector<Index> m_parent, m_col_count;
+  std::vector<char> m_owner;                             // of the columns, see schedule()
+  std::vector<Index> m_supernode_start, m_supernode, m_below_rows;
+  std::vector<Offset> m_below_start, m_panel_start, m_update_start;
+  std::vector<Update> m_updates;                         // by target supernode
+  std::vector<Index> m_supernode_schedule[3];            // of the two threads, then above them
+  std::vector<double> m_panel;
   Index m_parallel_blocks = 10000;   // smaller matrices are factored on one thread
   std::size_t m_nested_dissection_blocks = 50000;
   bool m_nested_dissection = false;
-  Blocks m_factor, m_pivot_inverse;
+  Blocks m_pivot, m_pivot_inverse;
 };
 
 } // namespace Surface_mesh_spherical_parameterization
