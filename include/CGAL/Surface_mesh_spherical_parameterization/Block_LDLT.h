@@ -105,8 +105,8 @@ public:
   /// the number of blocks from which a block graph is ordered by METIS's nested dissection
   /// instead of AMD, when compiled with METIS; 50,000 by default, to read or change. Smaller
   /// graphs are ordered more often (whenever the Newton steps freeze other vertices), and there
-  /// AMD's cheaper ordering pays: horse's 48,484 blocks factor in 0.13 s instead of 0.24 s after
-  /// nested dissection, but its ordering takes 0.25 s instead of 0.10 s.
+  /// AMD's cheaper ordering pays: horse's 48,484 blocks factor in 0.08 s instead of 0.12 s after
+  /// nested dissection, but its first analysis takes 0.39 s instead of 0.22 s.
   std::size_t& nested_dissection_blocks() { return m_nested_dissection_blocks; }
 
   /// true if the last ordering computed was METIS's nested dissection.
