@@ -34,12 +34,13 @@ namespace Surface_mesh_spherical_parameterization {
 /// The analysis pairs each column with the next one when both have the same pattern (the two
 /// tangent unknowns of a vertex in the Newton systems); a column left single is padded with an
 /// unknown of its own (diagonal 1, no coupling). The blocks are ordered by Eigen's approximate
-/// minimum degree ordering, and factored by supernodes (runs of block columns whose structures
-/// nest, stored as dense panels), with 2x2 pivots: each panel is updated by its descendants and
-/// factored with Eigen's dense matrix products. No pivoting: the factorization fails
-/// (`Eigen::NumericalIssue`) on a singular or non-finite pivot block. The lower triangle of the
-/// matrix is read. Matrices of at least 10,000 blocks are factored on two threads where the
-/// machine has two cores, with the same result to the bit as on one.
+/// minimum degree ordering, and factored by supernodes (runs of block columns, each the parent
+/// of the one before in the elimination tree, stored as dense panels with few explicit zeros),
+/// with 2x2 pivots: each panel is updated by its descendants and factored with Eigen's dense
+/// matrix products. No pivoting: the factorization fails (`Eigen::NumericalIssue`) on a
+/// singular or non-finite pivot block. The lower triangle of the matrix is read. Matrices of at
+/// least 10,000 blocks are factored on two threads where the machine has two cores, with the
+/// same result to the bit as on one.
 ///
 /// Compiled with METIS (`CGAL_METIS_ENABLED`, which linking `CGAL::METIS_support` defines),
 /// block graphs of at least `nested_dissection_blocks()` blocks are ordered by METIS's nested
