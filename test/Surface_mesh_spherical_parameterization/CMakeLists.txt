@@ -70,10 +70,11 @@ tool_test(quads 1 "faces that are not triangles" "${data}/bad_quads_only_cube.of
 # address space for an address-space limit).
 if(NOT SMSP_SANITIZE)
   add_test(NAME tool_out_of_memory
-           COMMAND sh -c "ulimit -v 40000; exec \"$0\" -q \"$1\" \"$2\"; " ${tool} ${data}/fandisk.off ${out}/x.off)
+           COMMAND sh -c "ulimit -v 25000; exec \"$0\" -q \"$1\" \"$2\"; " ${tool} ${data}/fandisk.off ${out}/x.off)
   set_tests_properties(tool_out_of_memory PROPERTIES PASS_REGULAR_EXPRESSION "out of memory: the mesh is too large")
-  # Every limit from 30 to 140 MB (fandisk needs about 52): success or that message, exit code
-  # 0 or 1, never a crash (Eigen's SparseLU, the former default, crashed at 70 to 120 MB).
+  # Every limit from 30 to 140 MB (fandisk needs about 35; 52 before the supernodal
+  # factorization, when 40 MB was too little): success or that message, exit code 0 or 1,
+  # never a crash (Eigen's SparseLU, the former default, crashed at 70 to 120 MB).
   add_test(NAME tool_memory_limits
            COMMAND sh -c "for mb in $(seq 30 5 140); do (ulimit -v $((mb * 1000)); exec \"$0\" -q \"$1\" \"$2\") > /dev/null 2>&1; rc=$?; if [ $rc -gt 1 ]; then echo \"exit code $rc under $mb MB\"; exit 1; fi; done; echo no crash"
                    ${tool} ${data}/fandisk.off ${out}/x.off)
