@@ -331,9 +331,7 @@ private:
     std::vector<Index> place(nb, 0);
     for(Index S = 0; S < ns; ++S)
     {
-      const Index first = m_supernode_start[S], w = width(S);
-      for(Index k = 0; k < w; ++k) place[first + k] = k;
-      for(Index k = 0; k < rows_below(S); ++k) place[below_row(S, k)] = w + k;
+      place_rows(S, place);
       for(Index k = start[S]; k < start[S + 1]; ++k)
       {
         const Index q = entries[k], c = column[k], r = inner[q];
@@ -521,6 +519,14 @@ private:
   Index rows_below(Index S) const { return static_cast<Index>(m_below_start[S + 1] - m_below_start[S]); }
   Index below_row(Index S, Index k) const { return m_below_rows[m_below_start[S] + k]; }
 
+  // place[i]: the block row of row i in the panel of S, for the rows of S and below it.
+  void place_rows(Index S, std::vector<Index>& place) const
+  {
+    const Index first = m_supernode_start[S], w = width(S);
+    for(Index k = 0; k < w; ++k) place[first + k] = k;
+    for(Index k = 0; k < rows_below(S); ++k) place[below_row(S, k)] = w + k;
+  }
+
   // The panel of supernode S: 2 (width + rows below) rows, 2 width columns.
   Panel panel(Index S) const
   {
@@ -558,10 +564,9 @@ private:
   {
     const Index run = 16;
     Panel P = panel(S);
-    const Index first = m_supernode_start[S], w = width(S), r = rows_below(S);
+    const Index first = m_supernode_start[S], w = width(S);
     const Eigen::Index height = P.rows();
-    for(Index c = 0; c < w; ++c) ws.place[first + c] = c;
-    for(Index k = 0; k < r; ++k) ws.place[below_row(S, k)] = w + k;
+    place_rows(S, ws.place);
     for(Offset u = m_update_start[S]; u < m_update_start[S + 1]; ++u)
     {
       // Minus L(rows from first, D) D_D L(rows in S, D)^T, on the block lower triangle.
