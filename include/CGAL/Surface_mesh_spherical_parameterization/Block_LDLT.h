@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <iterator>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -66,25 +67,22 @@ public:
       order_blocks();
       upper_structure();
       symbolic();
+      place_edges();
     }
-    map_entries(A);
+    m_columns = A.cols();
+    m_nonzeros = A.nonZeros();
+    place_padding();
   }
 
   /// computes the factor of `A`, which has the pattern last given to `analyzePattern()`.
   void factorize(const Matrix& matrix)
   {
     const Matrix& A = compressed(matrix);
-    if(A.cols() != static_cast<Eigen::Index>(m_block.size()) || A.nonZeros() != static_cast<Eigen::Index>(m_target.size()))
-    {
-      m_info = Eigen::InvalidInput;  // not the pattern analyzed
-      return;
-    }
+    m_info = Eigen::InvalidInput;  // unless A has the pattern analyzed
+    if(A.cols() != m_columns || A.nonZeros() != m_nonzeros) return;
     std::fill(m_panel.begin(), m_panel.begin() + m_panel_start.back(), 0.);
     for(Offset p : m_padding) m_panel[p] = 1;  // the padding unknowns
-    const double* v = A.valuePtr();
-    for(std::size_t q = 0; q < m_target.size(); ++q)
-      if(m_target[q] >= 0) m_panel[m_target[q]] = v[q];
-    for(const auto& mirror : m_mirror) m_panel[mirror.second] = v[mirror.first];
+    if(!scatter(A)) return;
     m_info = numeric() ? Eigen::Success : Eigen::NumericalIssue;
   }
 
@@ -217,36 +215,49 @@ private:
 
   // The graph of the blocks (m_graph_start, m_graph_rows: sorted columns, with the diagonal),
   // symmetric whichever triangles A stores; returns true if it differs from the one before.
+  // The blocks met in the columns of each block (once each, by a mark), then those lists
+  // merged with their transposes. A new gauge vertex in the Newton systems leaves the graph as
+  // it was: the analysis then only pairs the columns, builds this graph to compare it and
+  // places the padding.
   bool block_graph(const Matrix& A)
   {
     const Index nb = static_cast<Index>(m_first.size());
-    std::vector<Index> start(nb + 1, 0), rows;
-    auto for_each_pair = [&](auto f) {
-      for(Index J = 0; J < nb; ++J) f(J, J);
-      for(Index c = 0; c < A.cols(); ++c)
-        for(Matrix::InnerIterator it(A, c); it; ++it)
-          if(m_block[it.row()] != m_block[c])
-          {
-            f(m_block[it.row()], m_block[c]);
-            f(m_block[c], m_block[it.row()]);
-          }
-    };
-    for_each_pair([&](Index, Index J) { ++start[J + 1]; });
-    for(Index J = 0; J < nb; ++J) start[J + 1] += start[J];
-    rows.resize(start[nb]);
-    std::vector<Index> fill(start.begin(), start.end() - 1);
-    for_each_pair([&](Index I, Index J) { rows[fill[J]++] = I; });
-    Index kept = 0;  // each column sorted, duplicates removed
+    std::vector<Index> mark(nb, -1), seen_start(nb + 1, 0), seen;
+    seen.reserve(std::size_t(A.nonZeros()) / 2 + std::size_t(nb));
     for(Index J = 0; J < nb; ++J)
     {
-      const auto first = rows.begin() + start[J];
-      std::sort(first, rows.begin() + start[J + 1]);
-      const auto last = std::unique(first, rows.begin() + start[J + 1]);
-      start[J] = kept;
-      kept = static_cast<Index>(std::copy(first, last, rows.begin() + kept) - rows.begin());
+      mark[J] = J;
+      seen.push_back(J);
+      for(Index c : {m_first[J], m_second[J]})
+        if(c >= 0)
+          for(Matrix::InnerIterator it(A, c); it; ++it)
+          {
+            const Index I = m_block[it.row()];
+            if(mark[I] != J)
+            {
+              mark[I] = J;
+              seen.push_back(I);
+            }
+          }
+      seen_start[J + 1] = static_cast<Index>(seen.size());
+      std::sort(seen.begin() + seen_start[J], seen.end());
     }
-    start[nb] = kept;
-    rows.resize(kept);
+    // The transposed lists, sorted as they are filled (J increasing).
+    std::vector<Index> transposed_start(nb + 1, 0), transposed(seen.size());
+    for(Index I : seen) ++transposed_start[I + 1];
+    for(Index J = 0; J < nb; ++J) transposed_start[J + 1] += transposed_start[J];
+    std::vector<Index> fill(transposed_start.begin(), transposed_start.end() - 1);
+    for(Index J = 0; J < nb; ++J)
+      for(Index p = seen_start[J]; p < seen_start[J + 1]; ++p) transposed[fill[seen[p]]++] = J;
+    std::vector<Index> start(nb + 1, 0), rows;
+    rows.reserve(seen.size());
+    for(Index J = 0; J < nb; ++J)
+    {
+      std::set_union(seen.begin() + seen_start[J], seen.begin() + seen_start[J + 1],
+                     transposed.begin() + transposed_start[J], transposed.begin() + transposed_start[J + 1],
+                     std::back_inserter(rows));
+      start[J + 1] = static_cast<Index>(rows.size());
+    }
     if(start == m_graph_start && rows == m_graph_rows) return false;
     m_graph_start.swap(start);
     m_graph_rows.swap(rows);
@@ -298,56 +309,81 @@ private:
     }
   }
 
-  // For every stored entry of the lower triangle of A, its place in the panels (m_target; -1
-  // for none); the entries off the diagonal of a diagonal block go to the mirror place too.
-  // The entries are taken by the supernode that holds them, whose rows are then placed by a
-  // dense map.
-  void map_entries(const Matrix& A)
+  // For each entry (I, J) of the block graph, where the panels hold the entries of A whose
+  // rows are in block I and columns in block J: entry (slot a, slot b) of the pair is at
+  // m_edge_base + a + b h if the panel holds the block (I, J) (h = m_edge_height > 0, the
+  // panel's height), at m_edge_base + a |h| + b if it holds the transposed block (J, I), h < 0.
+  void place_edges()
   {
-    const int* outer = A.outerIndexPtr();
-    const int* inner = A.innerIndexPtr();
     const Index nb = static_cast<Index>(m_first.size()), ns = static_cast<Index>(m_supernode_start.size()) - 1;
-    m_target.assign(A.nonZeros(), -1);
-    m_mirror.clear();
-    std::vector<Index> start(ns + 1, 0), entries, column;
-    auto holder = [&](Index c, Index q) {
-      return m_supernode[(std::min)(m_new_block[m_block[c]], m_new_block[m_block[inner[q]]])];
-    };
-    for(Index c = 0; c < A.cols(); ++c)
-      for(Index q = outer[c]; q < outer[c + 1]; ++q)
-        if(inner[q] >= c) ++start[holder(c, q) + 1];  // the lower triangle is read
-    for(Index S = 0; S < ns; ++S) start[S + 1] += start[S];
-    entries.resize(start[ns]);
-    column.resize(start[ns]);
-    std::vector<Index> next(start.begin(), start.end() - 1);
-    for(Index c = 0; c < A.cols(); ++c)
-      for(Index q = outer[c]; q < outer[c + 1]; ++q)
-        if(inner[q] >= c)
-        {
-          const Index k = next[holder(c, q)]++;
-          entries[k] = q;
-          column[k] = c;
-        }
+    m_edge_base.resize(m_graph_rows.size());
+    m_edge_height.resize(m_graph_rows.size());
     std::vector<Index> place(nb, 0);
     for(Index S = 0; S < ns; ++S)
     {
       place_rows(S, place);
-      for(Index k = start[S]; k < start[S + 1]; ++k)
+      const Index height = 2 * (width(S) + rows_below(S));
+      for(Index j = m_supernode_start[S]; j < m_supernode_start[S + 1]; ++j)
       {
-        const Index q = entries[k], c = column[k], r = inner[q];
-        const Index ir = m_new_block[m_block[r]], jc = m_new_block[m_block[c]];
-        // Block (i, j), i >= j, of the lower triangle holds (r, c) if the block of r comes
-        // later, else (c, r).
-        const Index i = (std::max)(ir, jc), j = (std::min)(ir, jc);
-        m_target[q] = ir >= jc ? address(S, place[i], j, m_slot[r], m_slot[c])
-                               : address(S, place[i], j, m_slot[c], m_slot[r]);
-        if(ir == jc && r != c) m_mirror.emplace_back(q, address(S, place[i], j, m_slot[c], m_slot[r]));
+        const Index J = m_old_block[j];
+        for(Index p = m_graph_start[J]; p < m_graph_start[J + 1]; ++p)
+        {
+          const Index i = m_new_block[m_graph_rows[p]];
+          if(i < j) continue;
+          m_edge_base[p] = address(S, place[i], j, 0, 0);
+          m_edge_height[p] = height;
+        }
       }
     }
+    for(Index J = 0; J < nb; ++J)
+      for(Index p = m_graph_start[J]; p < m_graph_start[J + 1]; ++p)
+      {
+        const Index I = m_graph_rows[p];
+        if(m_new_block[I] >= m_new_block[J]) continue;
+        // The graph is symmetric: (J, I) is in column I.
+        const Index q = static_cast<Index>(std::lower_bound(m_graph_rows.begin() + m_graph_start[I],
+                                                            m_graph_rows.begin() + m_graph_start[I + 1], J)
+                                           - m_graph_rows.begin());
+        m_edge_base[p] = m_edge_base[q];
+        m_edge_height[p] = -m_edge_height[q];
+      }
+  }
+
+  // The diagonals of the padding unknowns in the panels (m_padding).
+  void place_padding()
+  {
     m_padding.clear();
-    for(Index k = 0; k < nb; ++k)
+    for(Index k = 0; k < static_cast<Index>(m_first.size()); ++k)
       if(m_second[m_old_block[k]] < 0)
         m_padding.push_back(address(m_supernode[k], k - m_supernode_start[m_supernode[k]], k, 1, 1));
+  }
+
+  // Writes the entries of the lower triangle of A into the panels, those off the diagonal of a
+  // diagonal block also at the mirror place. The rows of a column and the blocks of a column of
+  // the graph are both increasing, so one pass finds each entry's place. Returns false if an
+  // entry is not in the graph analyzed.
+  bool scatter(const Matrix& A)
+  {
+    const int* outer = A.outerIndexPtr();
+    const int* inner = A.innerIndexPtr();
+    const double* v = A.valuePtr();
+    for(Index c = 0; c < m_columns; ++c)
+    {
+      const Index J = m_block[c], b = m_slot[c], end = m_graph_start[J + 1];
+      Index p = m_graph_start[J];
+      for(Index q = outer[c]; q < outer[c + 1]; ++q)
+      {
+        const Index r = inner[q];
+        if(r < c) continue;  // the lower triangle is read
+        const Index I = m_block[r], a = m_slot[r];
+        while(p < end && m_graph_rows[p] < I) ++p;
+        if(p == end || m_graph_rows[p] != I) return false;
+        const Offset base = m_edge_base[p], h = m_edge_height[p];
+        m_panel[h > 0 ? base + a + b * h : base - a * h + b] = v[q];
+        if(I == J && r != c) m_panel[base + b + a * h] = v[q];
+      }
+    }
+    return true;
   }
 
   // Elimination tree and column counts of the factor (as in Eigen's SimplicialCholesky).
@@ -491,10 +527,13 @@ private:
     m_panel_start.assign(ns + 1, 0);
     for(Index S = 0; S < ns; ++S)
       m_panel_start[S + 1] = m_panel_start[S] + 4 * Offset(width(S)) * Offset(width(S) + rows_below(S));
-    if(m_panel.size() < std::size_t(m_panel_start[ns]))  // zeroed by factorize(), not copied
+    // Zeroed by factorize(), so not copied. The panels grow by a sixteenth more than needed:
+    // freezing vertices often adds a little fill, and each regrowth wrote the whole storage
+    // once more (horse, Tutte weights: 3.3% of the CPU time).
+    if(m_panel.size() < std::size_t(m_panel_start[ns]))
     {
       std::vector<double>().swap(m_panel);
-      m_panel.resize(m_panel_start[ns]);
+      m_panel.resize(std::size_t(m_panel_start[ns]) + std::size_t(m_panel_start[ns]) / 16);
     }
     // Supernode D updates S with its rows in S, a run of its rows below (first, last).
     std::vector<Update> updates;
@@ -689,8 +728,9 @@ private:
   Matrix m_compressed;
   std::vector<Index> m_first, m_second, m_block, m_slot, m_old_block, m_new_block;
   std::vector<Index> m_graph_start, m_graph_rows, m_upper_start, m_upper_rows;
-  std::vector<Offset> m_target;                          // of each entry of A in m_panel
-  std::vector<std::pair<Index, Offset> > m_mirror;       // second places of entries of A
+  Eigen::Index m_columns = 0, m_nonzeros = 0;            // of the matrix analyzed
+  std::vector<Offset> m_edge_base;                       // see place_edges()
+  std::vector<Index> m_edge_height;
   std::vector<Offset> m_padding;                         // of the diagonals of padding unknowns
   std::vector<Index> m_parent, m_col_count;
   std::vector<char> m_owner;                             // of the columns, see schedule()

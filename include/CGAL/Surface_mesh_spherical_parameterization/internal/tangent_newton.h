@@ -9,6 +9,7 @@
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/Spherical_system.h>
 
 #include <CGAL/Eigen_sparse_matrix.h>
+#include <CGAL/assertions.h>
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
@@ -394,19 +395,29 @@ private:
     for_each_entry([&](long r, long c, double v) { A.set_coef(r, c, v, true); });
   }
 
-  // The same for CGAL::Eigen_sparse_matrix, written in place with every column reserved to its
-  // size: its set_coef() collects triplets in a vector reserved for
-  // one entry per row, which grows by copies to the 1.4 million entries of a Newton matrix of
-  // horse, and is then sorted into the matrix through a transposed copy. Same matrix.
+  // The same for CGAL::Eigen_sparse_matrix, written directly into its compressed arrays: its
+  // set_coef() collects triplets in a vector reserved for one entry per row, which grows by
+  // copies to the 1.4 million entries of a Newton matrix of horse, and is then sorted into the
+  // matrix through a transposed copy (and Eigen's insert() into reserved columns, then
+  // makeCompressed(), copy each entry twice). Rows come in increasing order, so each entry goes
+  // at the end of its column. Same matrix.
   template <typename ForEachEntry>
   static void set_entries(CGAL::Eigen_sparse_matrix<double>& A, const std::vector<int>& count,
                           ForEachEntry for_each_entry)
   {
-    typename CGAL::Eigen_sparse_matrix<double>::EigenType& M = A.eigen_object();
-    M.reserve(Eigen::Map<const Eigen::VectorXi>(count.data(), static_cast<Eigen::Index>(count.size())));
-    // Rows come in increasing order, so each insertion is at the end of its column.
-    for_each_entry([&](long r, long c, double v) { M.insert(r, c) = v; });
-    M.makeCompressed();
+    typename CGAL::Eigen_sparse_matrix<double>::EigenType& M = A.eigen_object();  // compressed, empty
+    int* outer = M.outerIndexPtr();
+    for(std::size_t c = 0; c < count.size(); ++c) outer[c + 1] = outer[c] + count[c];
+    M.resizeNonZeros(outer[count.size()]);
+    std::vector<int> next(outer, outer + count.size());
+    int* inner = M.innerIndexPtr();
+    double* value = M.valuePtr();
+    for_each_entry([&](long r, long c, double v) {
+      const int k = next[c]++;
+      CGAL_assertion(k < outer[c + 1]);  // `count` is exact: the neighbours of a system are symmetric
+      inner[k] = static_cast<int>(r);
+      value[k] = v;
+    });
   }
 
   typedef std::vector<Eigen::Vector2d> Tangents;
