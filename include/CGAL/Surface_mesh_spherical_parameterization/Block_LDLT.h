@@ -69,7 +69,6 @@ public:
       symbolic();
       place_edges();
     }
-    m_columns = A.cols();
     m_nonzeros = A.nonZeros();
     place_padding();
   }
@@ -79,7 +78,8 @@ public:
   {
     const Matrix& A = compressed(matrix);
     m_info = Eigen::InvalidInput;  // unless A has the pattern analyzed
-    if(A.cols() != m_columns || A.nonZeros() != m_nonzeros) return;
+    if(m_panel_start.empty() || A.cols() != static_cast<Eigen::Index>(m_block.size()) || A.nonZeros() != m_nonzeros)
+      return;
     std::fill(m_panel.begin(), m_panel.begin() + m_panel_start.back(), 0.);
     for(Offset p : m_padding) m_panel[p] = 1;  // the padding unknowns
     if(!scatter(A)) return;
@@ -367,7 +367,7 @@ private:
     const int* outer = A.outerIndexPtr();
     const int* inner = A.innerIndexPtr();
     const double* v = A.valuePtr();
-    for(Index c = 0; c < m_columns; ++c)
+    for(Index c = 0; c < static_cast<Index>(m_block.size()); ++c)
     {
       const Index J = m_block[c], b = m_slot[c], end = m_graph_start[J + 1];
       Index p = m_graph_start[J];
@@ -728,7 +728,7 @@ private:
   Matrix m_compressed;
   std::vector<Index> m_first, m_second, m_block, m_slot, m_old_block, m_new_block;
   std::vector<Index> m_graph_start, m_graph_rows, m_upper_start, m_upper_rows;
-  Eigen::Index m_columns = 0, m_nonzeros = 0;            // of the matrix analyzed
+  Eigen::Index m_nonzeros = 0;                           // of the matrix analyzed
   std::vector<Offset> m_edge_base;                       // see place_edges()
   std::vector<Index> m_edge_height;
   std::vector<Offset> m_padding;                         // of the diagonals of padding unknowns
