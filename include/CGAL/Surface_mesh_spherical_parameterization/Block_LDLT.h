@@ -386,12 +386,13 @@ private:
     return true;
   }
 
-  // Elimination tree and column counts of the factor (as in Eigen's SimplicialCholesky).
-  void symbolic()
+  // Calls f(i, k) for every entry (k, i), i < k, of the factor, row by row: the columns that
+  // the upper entries of column k reach in the elimination tree, which f may extend (m_parent
+  // is read after each call).
+  template <typename F>
+  void for_each_factor_entry(F f) const
   {
     const Index nb = static_cast<Index>(m_first.size());
-    m_parent.assign(nb, -1);
-    m_col_count.assign(nb, 0);
     std::vector<Index> tag(nb);
     for(Index k = 0; k < nb; ++k)
     {
@@ -399,11 +400,22 @@ private:
       for(Index p = m_upper_start[k]; p < m_upper_start[k + 1]; ++p)
         for(Index i = m_upper_rows[p]; tag[i] != k; i = m_parent[i])
         {
-          if(m_parent[i] == -1) m_parent[i] = k;
-          ++m_col_count[i];
           tag[i] = k;
+          f(i, k);
         }
     }
+  }
+
+  // Elimination tree and column counts of the factor (as in Eigen's SimplicialCholesky).
+  void symbolic()
+  {
+    const Index nb = static_cast<Index>(m_first.size());
+    m_parent.assign(nb, -1);
+    m_col_count.assign(nb, 0);
+    for_each_factor_entry([&](Index i, Index k) {
+      if(m_parent[i] == -1) m_parent[i] = k;
+      ++m_col_count[i];
+    });
     m_pivot.resize(nb);
     m_pivot_inverse.resize(nb);
     schedule();
@@ -510,20 +522,11 @@ private:
     m_below_start.assign(ns + 1, 0);
     for(Index S = 0; S < ns; ++S) m_below_start[S + 1] = m_below_start[S] + m_col_count[m_supernode_start[S + 1] - 1];
     m_below_rows.resize(m_below_start[ns]);
-    // The rows of each last column, in increasing order: row k is in the columns that the
-    // upper entries of column k reach in the elimination tree.
+    // The rows of each last column, in increasing order.
     std::vector<Offset> fill(m_below_start.begin(), m_below_start.end() - 1);
-    std::vector<Index> tag(nb);
-    for(Index k = 0; k < nb; ++k)
-    {
-      tag[k] = k;
-      for(Index p = m_upper_start[k]; p < m_upper_start[k + 1]; ++p)
-        for(Index i = m_upper_rows[p]; tag[i] != k; i = m_parent[i])
-        {
-          tag[i] = k;
-          if(i + 1 == m_supernode_start[m_supernode[i] + 1]) m_below_rows[fill[m_supernode[i]]++] = k;
-        }
-    }
+    for_each_factor_entry([&](Index i, Index k) {
+      if(i + 1 == m_supernode_start[m_supernode[i] + 1]) m_below_rows[fill[m_supernode[i]]++] = k;
+    });
     m_panel_start.assign(ns + 1, 0);
     for(Index S = 0; S < ns; ++S)
       m_panel_start[S + 1] = m_panel_start[S] + 4 * Offset(width(S)) * Offset(width(S) + rows_below(S));
