@@ -190,6 +190,7 @@ void print_row(const json& r)
 
 int main(int argc, char** argv)
 {
+  SMSP::keep_freed_memory();  // as the tool does
   std::string weights_list = "tutte,inverse-length,authalic,cotangent", single_file, solver = "multilevel",
               backends_list = "block-ldlt";
   double max_seconds = 600;

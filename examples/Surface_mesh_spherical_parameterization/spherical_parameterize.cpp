@@ -118,6 +118,7 @@ int run(int argc, char** argv);
 
 int main(int argc, char** argv)
 {
+  SMSP::keep_freed_memory();  // fewer page faults (see its documentation)
   try
   {
     return run(argc, argv);

@@ -20,6 +20,7 @@
 #include <CGAL/Surface_mesh_spherical_parameterization/Stereographic_initializer.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Two_hemispheres_initializer.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/distortion.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/keep_freed_memory.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/named_parameters.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/parameterize.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/residual_diagnosis.h>

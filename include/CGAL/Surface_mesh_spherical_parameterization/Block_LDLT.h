@@ -61,7 +61,7 @@ public:
     m_info = Eigen::Success;
     pair_columns(A);
     // The ordering and the structure of the factor depend only on the graph of the blocks,
-    // which the Newton systems of one level share while their gauge vertex changes.
+    // which stays the same when a block only loses or regains one of its two unknowns.
     if(block_graph(A))
     {
       order_blocks();
@@ -216,9 +216,10 @@ private:
   // The graph of the blocks (m_graph_start, m_graph_rows: sorted columns, with the diagonal),
   // symmetric whichever triangles A stores; returns true if it differs from the one before.
   // The blocks met in the columns of each block (once each, by a mark), then those lists
-  // merged with their transposes. A new gauge vertex in the Newton systems leaves the graph as
-  // it was: the analysis then only pairs the columns, builds this graph to compare it and
-  // places the padding.
+  // merged with their transposes. Where a block only loses or regains one of its two unknowns
+  // (the gauge vertex of Newton systems that drop its unknown), the graph stays as it was: the
+  // analysis then only pairs the columns, builds this graph to compare it and places the
+  // padding.
   bool block_graph(const Matrix& A)
   {
     const Index nb = static_cast<Index>(m_first.size());

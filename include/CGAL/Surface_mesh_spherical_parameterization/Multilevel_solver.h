@@ -294,7 +294,7 @@ private:
     const double c = 1. / std::sqrt(3.);
     const Eigen::Vector3d tet[4] = {{c, c, c}, {c, -c, -c}, {-c, c, -c}, {-c, -c, c}};
     internal::Positions xl(tet, tet + 4);
-    if(internal::non_positive_faces(s, xl) > 0)
+    if(!internal::all_faces_positive(s, xl))
       for(auto& p : xl) p = -p;
     Level_report base;
     base.vertices = 4;

@@ -114,14 +114,14 @@ public:
     const internal::Positions start = x;
     double res = relax_then_newton(s, x, r);
     if(!r.cancelled && r.status != ERROR_LINEAR_SOLVER && !internal::has_uniform_weights(s)
-       && (res > m_options.tolerance || internal::non_positive_faces(s, x) > 0))
+       && (res > m_options.tolerance || !internal::all_faces_positive(s, x)))
     {
       // Weight homotopy (Theorem 2 of the paper read both ways): solve with uniform weights,
       // then follow the solution to the target weights by Newton steps that keep every face
       // positive, shortening the weight step when Newton fails.
       internal::Positions y = start;
       const internal::Spherical_system u = internal::blend_weights(s, 0.);
-      if(relax_then_newton(u, y, r) <= m_options.tolerance && internal::non_positive_faces(u, y) == 0)
+      if(relax_then_newton(u, y, r) <= m_options.tolerance && internal::all_faces_positive(u, y))
       {
         double t = 0, dt = 0.25;
         while(t < 1 && dt > 1. / 4096 && !must_stop(r, res))
@@ -141,7 +141,7 @@ public:
         }
         // Where the path could not be followed to the end, relax from its last valid point.
         const double ry = t == 1 || r.cancelled ? internal::residual(s, y) : relax_then_newton(s, y, r);
-        if(ry <= m_options.tolerance && internal::non_positive_faces(s, y) == 0)
+        if(ry <= m_options.tolerance && internal::all_faces_positive(s, y))
         {
           x.swap(y);
           res = ry;
@@ -199,7 +199,7 @@ private:
     internal::Positions before;
     while(true)
     {
-      const bool positive = internal::non_positive_faces(s, x) == 0;
+      const bool positive = internal::all_faces_positive(s, x);
       const bool near = res <= newton_threshold || res <= tol || reverted;
       if((near && positive) || (near && stalled_windows > 0))
       {
@@ -236,7 +236,7 @@ private:
         internal::mobius_center(s, x);
       }
       r.sweeps += batch;
-      if(guard && positive && internal::non_positive_faces(s, x) > 0)
+      if(guard && positive && !internal::all_faces_positive(s, x))
       {
         x.swap(before);
         reverted = true;

@@ -219,10 +219,19 @@ inline std::size_t non_positive_faces(const Spherical_system& s, const Positions
   return bad;
 }
 
+// Exact test that every face is positively oriented around the origin; stops at the first
+// that is not (most trial steps of the line searches that fail it turn faces over).
+inline bool all_faces_positive(const Spherical_system& s, const Positions& x)
+{
+  for(const auto& f : s.faces)
+    if(!is_positive(x[f[0]], x[f[1]], x[f[2]])) return false;
+  return true;
+}
+
 // A map that may replace a valid iterate: every face positive (exact test), not collapsed.
 inline bool untangled_uncollapsed(const Spherical_system& s, const Positions& x)
 {
-  return non_positive_faces(s, x) == 0 && collapse_ratio(s, x) <= 0.5;
+  return all_faces_positive(s, x) && collapse_ratio(s, x) <= 0.5;
 }
 
 } // namespace internal

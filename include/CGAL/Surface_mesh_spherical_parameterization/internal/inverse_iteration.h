@@ -74,7 +74,7 @@ std::size_t laplacian_inverse_iterations(const Spherical_system& s, Positions& x
     }
     if(!finite) break;
     const double next = residual_norms(s, y).second;
-    if(!(next < merit) || non_positive_faces(s, y) != 0) break;
+    if(!(next < merit) || !all_faces_positive(s, y)) break;
     x.swap(y);
     merit = next;
   }

@@ -114,8 +114,8 @@ public:
       for(int round = 0; round <= (m_refreeze ? refreeze_rounds() : 0); ++round)
       {
         if((i_shift > 0 || round > 0) && must_stop()) { stopped = true; break; }
-        const long m = number_unknowns(a, b, frozen, id1, id2);
-        if(m == 0) { stopped = true; break; }  // every vertex frozen
+        if(number_unknowns(a, b, frozen, id1, id2) == 0) { stopped = true; break; }  // every vertex frozen
+        const long m = long(2 * n);
         B.resize(m);
         D.resize(m);
         Matrix A(static_cast<int>(m));  // the (rows, columns) constructor of CGAL 5.5.1 reads an uninitialized flag
@@ -190,7 +190,8 @@ public:
     const std::size_t a = 0;
     const std::size_t b = tangent_bases(x, a, t1, t2);
     std::vector<long> id1(s.n), id2(s.n);
-    const long m = number_unknowns(a, b, std::vector<char>(s.n, 0), id1, id2);
+    number_unknowns(a, b, std::vector<char>(s.n, 0), id1, id2);
+    const long m = long(2 * s.n);
     Vector B(m), D(m);
     Matrix A(static_cast<int>(m));
     assemble(s, x, t1, t2, id1, id2, 0., A, B);
@@ -216,22 +217,27 @@ public:
     typedef Eigen::Matrix<double, 6, 1> Vector6;
     Eigen::Matrix<double, 6, 6> G = Eigen::Matrix<double, 6, 6>::Zero();
     Vector6 h = Vector6::Zero();
-    std::vector<Eigen::Matrix<double, 3, 6> > fields(x.size());
-    rest = d;
-    for(std::size_t i = 0; i < x.size(); ++i)
-    {
+    // The six fields at x_i, computed twice rather than stored (144 bytes per vertex).
+    auto fields = [&x](std::size_t i) {
+      Eigen::Matrix<double, 3, 6> f;
       for(int k = 0; k < 3; ++k)
       {
         const Eigen::Vector3d e = Eigen::Vector3d::Unit(k);
-        fields[i].col(k) = e - e.dot(x[i]) * x[i];
-        fields[i].col(k + 3) = e.cross(x[i]);
+        f.col(k) = e - e.dot(x[i]) * x[i];
+        f.col(k + 3) = e.cross(x[i]);
       }
-      G += fields[i].transpose() * fields[i];
-      h += fields[i].transpose() * d[i];
+      return f;
+    };
+    rest = d;
+    for(std::size_t i = 0; i < x.size(); ++i)
+    {
+      const Eigen::Matrix<double, 3, 6> f = fields(i);
+      G += f.transpose() * f;
+      h += f.transpose() * d[i];
     }
     const Vector6 c = G.ldlt().solve(h);
     if(!c.allFinite()) return Eigen::Vector3d::Zero();
-    for(std::size_t i = 0; i < x.size(); ++i) rest[i] -= fields[i] * c;
+    for(std::size_t i = 0; i < x.size(); ++i) rest[i] -= fields(i) * c;
     return c.head<3>();
   }
 
@@ -250,12 +256,12 @@ public:
   {
     const double length = c.norm();
     const double decay = std::exp(-length), q = decay * decay;
+    const Eigen::Vector3d u = length > 0 ? Eigen::Vector3d(c / length) : c;  // the direction of the boost
     for(std::size_t i = 0; i < x.size(); ++i)
     {
       Eigen::Vector3d y = x[i], r = rest[i];
       if(length > 0)
       {
-        const Eigen::Vector3d u = c / length;
         double cos0 = u.dot(y);
         Eigen::Vector3d e = y - cos0 * u;
         double sin0 = e.norm();
@@ -295,7 +301,7 @@ private:
     make_trial(t, c);
     const std::pair<double, double> r = residual_norms(s, trial);
     const double refused = std::numeric_limits<double>::infinity();
-    if(!(r.second < merit) || (keep_positive && non_positive_faces(s, trial) > 0)
+    if(!(r.second < merit) || (keep_positive && !all_faces_positive(s, trial))
        || collapse_ratio(s, trial) > (std::max)(0.5, collapse))
       return std::make_pair(refused, refused);
     return r;
@@ -329,57 +335,58 @@ private:
     return b;
   }
 
-  // Unknown numbering: vertex a and frozen vertices have none, vertex b only its t2
-  // component. Returns the number of unknowns.
+  // Unknowns: vertex a and frozen vertices have none, vertex b only its t2 component; id1[i]
+  // and id2[i] are -1 where there is none. Returns the number of unknowns. The matrix keeps
+  // the layout of every unknown (row 2i + p for component p of vertex i, see assemble()).
   static long number_unknowns(std::size_t a, std::size_t b, const std::vector<char>& frozen, std::vector<long>& id1,
                               std::vector<long>& id2)
   {
     long m = 0;
     for(std::size_t i = 0; i < frozen.size(); ++i)
     {
-      id1[i] = id2[i] = -1;
-      if(i == a || frozen[i]) continue;
-      if(i != b) id1[i] = m++;
-      id2[i] = m++;
+      const bool moves = i != a && !frozen[i];
+      id1[i] = moves && i != b ? long(2 * i) : -1;
+      id2[i] = moves ? long(2 * i + 1) : -1;
+      m += (id1[i] >= 0) + (id2[i] >= 0);
     }
     return m;
   }
 
   // Hessian blocks and right-hand side -g in the tangent bases; `shift` scales a d_i I_2 term.
+  // The matrix has a row and a column for each of the 2n components, also those without an
+  // unknown: there the diagonal is 1, the right-hand side 0 and the couplings explicit zeros,
+  // so that the solution is 0 there and the same elsewhere. The pattern is then that of the
+  // mesh whatever the gauge vertex b and the frozen vertices, and the linear solver analyzes
+  // it once per level (armadillo_loop1, Tutte weights: each freezing and unfreezing cost a new
+  // ordering, 1 s on the input mesh; each new b, 22 ms).
   static void assemble(const Spherical_system& s, const Positions& x, const std::vector<Eigen::Vector3d>& t1,
                        const std::vector<Eigen::Vector3d>& t2, const std::vector<long>& id1,
                        const std::vector<long>& id2, double shift, Matrix& A, Vector& B)
   {
     // Entries per column, which are those per row (the matrix is symmetric): the diagonal and
-    // the unknowns of the neighbours.
-    std::vector<int> count(static_cast<std::size_t>(B.size()), 0);
+    // the two components of each neighbour.
+    std::vector<int> count(2 * s.n);
     for(std::size_t i = 0; i < s.n; ++i)
-    {
-      int row = 1;
-      for(std::size_t k = s.offset[i]; k < s.offset[i + 1]; ++k)
-        row += (id1[s.neighbor[k]] >= 0) + (id2[s.neighbor[k]] >= 0);
-      for(long r : {id1[i], id2[i]})
-        if(r >= 0) count[r] = row;
-    }
+      count[2 * i] = count[2 * i + 1] = 1 + 2 * int(s.offset[i + 1] - s.offset[i]);
     set_entries(A, count, [&](auto&& entry) {
       for(std::size_t i = 0; i < s.n; ++i)
       {
         const Eigen::Vector3d sum = neighbor_sum(s, x, i);
         const double diag = x[i].dot(sum);  // d_i - alpha_i
-        const long r[2] = {id1[i], id2[i]};
+        const bool moves[2] = {id1[i] >= 0, id2[i] >= 0};
         const Eigen::Vector3d* ti[2] = {&t1[i], &t2[i]};
         for(int p = 0; p < 2; ++p)
         {
-          if(r[p] < 0) continue;
-          B[r[p]] = ti[p]->dot(sum);
-          entry(r[p], r[p], diag + shift * s.degree[i]);
+          const long r = long(2 * i) + p;
+          B[r] = moves[p] ? ti[p]->dot(sum) : 0.;
+          entry(r, r, moves[p] ? diag + shift * s.degree[i] : 1.);
           for(std::size_t k = s.offset[i]; k < s.offset[i + 1]; ++k)
           {
             const std::size_t j = s.neighbor[k];
-            const long c[2] = {id1[j], id2[j]};
+            const bool moves_j[2] = {id1[j] >= 0, id2[j] >= 0};
             const Eigen::Vector3d* tj[2] = {&t1[j], &t2[j]};
             for(int q = 0; q < 2; ++q)
-              if(c[q] >= 0) entry(r[p], c[q], -s.weight[k] * ti[p]->dot(*tj[q]));
+              entry(r, long(2 * j) + q, moves[p] && moves_j[q] ? -s.weight[k] * ti[p]->dot(*tj[q]) : 0.);
           }
         }
       }
@@ -505,8 +512,8 @@ private:
       Vector Y(m);
       for(std::size_t i = 0; i < n; ++i)
       {
-        if(id1[i] >= 0) Y[id1[i]] = AR[i][0];
-        if(id2[i] >= 0) Y[id2[i]] = AR[i][1];
+        Y[2 * i] = id1[i] >= 0 ? AR[i][0] : 0.;  // 0 on the rows without an unknown (see assemble())
+        Y[2 * i + 1] = id2[i] >= 0 ? AR[i][1] : 0.;
       }
       if(!m_solver.linear_solver(Y, Z[k])) return false;
       const Tangents AZ = apply(s, t1, t2, diag, unpack(Z[k], id1, id2));
