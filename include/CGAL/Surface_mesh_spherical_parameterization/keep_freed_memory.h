@@ -26,8 +26,10 @@ namespace Surface_mesh_spherical_parameterization {
 /// first. On the package's test machine, a virtual machine, writing 54 MB of fresh memory
 /// (one Newton matrix of the 172,966-vertex armadillo_loop1) took 0.19 s, and 2 ms once the
 /// pages were mapped; a factorization of that matrix takes 0.55 s. Memory no longer in use
-/// then stays in the process for later allocations. The solvers do not call this function
-/// themselves: it changes the whole program's allocator.
+/// then stays in the process for later allocations, and the peak can grow: the tool on the
+/// 691,858-vertex Loop subdivision of armadillo took 145.8 s with a peak of 5.05 GB, against
+/// 163.8 s and 4.64 GB without. The solvers do not call this function themselves: it changes
+/// the whole program's allocator.
 inline bool keep_freed_memory()
 {
 #ifdef __GLIBC__
