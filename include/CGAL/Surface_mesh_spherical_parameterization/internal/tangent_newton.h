@@ -76,7 +76,8 @@ public:
     // those that turned over at step length 1/8, and the shift is solved again first.
     std::vector<long> id1(n), id2(n);
     std::vector<char> frozen(n, 0);
-    Vector B(1), D(1);
+    const long m = long(2 * n);  // every component keeps its row (see assemble())
+    Vector B(m), D(m);
     Positions trial(n), best_trial(n);
     Positions rest;
     auto make_trial = [&](double t, const Eigen::Vector3d& boost) {
@@ -115,9 +116,6 @@ public:
       {
         if((i_shift > 0 || round > 0) && must_stop()) { stopped = true; break; }
         if(number_unknowns(a, b, frozen, id1, id2) == 0) { stopped = true; break; }  // every vertex frozen
-        const long m = long(2 * n);
-        B.resize(m);
-        D.resize(m);
         Matrix A(static_cast<int>(m));  // the (rows, columns) constructor of CGAL 5.5.1 reads an uninitialized flag
         assemble(s, x, t1, t2, id1, id2, shift, A, B);
         double det = 1;
