@@ -16,6 +16,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -56,7 +57,19 @@ json certificate_json(const SMSP::Certificate& c)
 json distortion_json(const SMSP::Distortion_measures& d)
 {
   auto stat = [](const SMSP::Distortion_statistic& s) { return json{{"mean", s.mean}, {"max", s.max}}; };
-  return {{"angle_degrees", stat(d.angle)}, {"area_ratio", stat(d.area)}, {"edge_length_ratio", stat(d.length)}};
+  json log_area = stat(d.log_area);
+  log_area["area_weighted_mean"] = d.log_area_weighted_mean;
+  return {{"angle_degrees", stat(d.angle)}, {"area_ratio", stat(d.area)}, {"edge_length_ratio", stat(d.length)},
+          {"log_area", log_area}, {"quasi_conformal", stat(d.quasi_conformal)}};
+}
+
+void print_distortion(const char* name, const SMSP::Distortion_measures& d, bool print)
+{
+  if(!print) return;
+  std::cout << name << ": ln-area mean " << d.log_area.mean << " max " << d.log_area.max << "; quasi-conformal mean "
+            << d.quasi_conformal.mean << " max " << d.quasi_conformal.max << "; angle mean " << d.angle.mean << " max "
+            << d.angle.max << " deg; area ratio mean " << d.area.mean << " max " << d.area.max
+            << "; edge length mean " << d.length.mean << " max " << d.length.max << std::endl;
 }
 
 json diagnosis_json(const SMSP::Residual_diagnosis& d)
@@ -135,7 +148,8 @@ int main(int argc, char** argv)
 
 int run(int argc, char** argv)
 {
-  std::string weights_name = "tutte", solver_name = "relaxation-newton", method_name = "nullspace", report_file;
+  std::string weights_name = "tutte", solver_name = "multilevel", method_name = "nullspace", optimize_name = "area",
+              report_file;
   std::vector<std::string> files;
   bool verify_mode = false;
   po::options_description visible("spherical_parameterize [options] INPUT OUTPUT\n"
@@ -148,15 +162,19 @@ int run(int argc, char** argv)
     ("help,h", "print this help")
     ("weights,w", po::value<std::string>(&weights_name)->default_value("tutte"),
      "edge weights: tutte | cotangent | inverse-length | authalic")
-    ("solver", po::value<std::string>(&solver_name)->default_value("relaxation-newton"),
-     "nonlinear solver of the nullspace method: relaxation-newton (from the stereographic map) | "
-     "multilevel (coarse to fine from the tetrahedron)")
+    ("solver", po::value<std::string>(&solver_name)->default_value("multilevel"),
+     "nonlinear solver of the nullspace method: multilevel (coarse to fine from the tetrahedron) | "
+     "relaxation-newton (from the stereographic map)")
     ("method,m", po::value<std::string>(&method_name)->default_value("nullspace"),
      "nullspace | stereographic | two-hemispheres (a baseline of the paper alone, no solve)")
     ("report,r", po::value<std::string>(&report_file), "write a JSON report: status, timings, iterations, "
      "residual, certificate, distortion")
     ("verify", po::bool_switch(&verify_mode), "certify SPHERE as an embedding of MESH (made by any program)")
     ("triangulate", "split polygonal faces into triangles instead of rejecting them")
+    ("optimize", po::value<std::string>(&optimize_name)->default_value("area"),
+     "after the solve, lower the distortion, keeping the map certified: area (area preserving) | "
+     "isometric (symmetric Dirichlet: angles and areas) | none (the nullspace map)")
+    ("optimize-seconds", po::value<double>(), "time limit for the optimization")
     ("max-seconds", po::value<double>(), "time limit for the solver")
     ("quiet,q", "no progress output");
   po::options_description hidden;
@@ -182,6 +200,8 @@ int run(int argc, char** argv)
   else if(weights_name == "inverse-length") weights = SMSP::Weight_type::INVERSE_LENGTH;
   else if(weights_name == "authalic") weights = SMSP::Weight_type::AUTHALIC;
   else return fail("unknown weights '" + weights_name + "' (tutte, cotangent, inverse-length, authalic)");
+  if(optimize_name != "area" && optimize_name != "isometric" && optimize_name != "none")
+    return fail("unknown optimization '" + optimize_name + "' (area, isometric, none)");
   if(solver_name != "multilevel" && solver_name != "relaxation-newton")
     return fail("unknown solver '" + solver_name + "' (multilevel, relaxation-newton)");
   SMSP::Method method;
@@ -195,7 +215,7 @@ int run(int argc, char** argv)
   const SMSP::Validation_report v = SMSP::IO::read_triangle_mesh(files[0], mesh, vm.count("triangulate") > 0);
   const double read_seconds = seconds_since(start);
   json report = {{"input", files[0]}, {"output", files[1]}, {"weights", weights_name}, {"method", method_name},
-                 {"solver", solver_name}};
+                 {"solver", solver_name}, {"optimize", optimize_name}};
   if(!v.is_valid())
   {
     report["status"] = "error";
@@ -216,15 +236,25 @@ int run(int argc, char** argv)
   auto wm = mesh.add_property_map<Mesh::Edge_index, double>("e:smsp_weight", 0.).first;
   const double max_seconds = vm.count("max-seconds") ? vm["max-seconds"].as<double>()
                                                      : std::numeric_limits<double>::infinity();
+  SMSP::Optimizer_options optimizer_options;
+  optimizer_options.max_seconds = vm.count("optimize-seconds") ? vm["optimize-seconds"].as<double>()
+                                                                : std::numeric_limits<double>::infinity();
+  optimizer_options.progress = [quiet](const SMSP::Solver_progress& p) {
+    if(!quiet && p.seconds >= 2) std::cerr << "  optimizing: " << p.seconds << " s" << std::endl;
+    return !interrupted;
+  };
   auto solve = [&](auto solver) {
-    return SMSP::parameterize(
-      mesh, spm,
-      SMSP::nonlinear_solver(solver, SMSP::weight_type(weights, SMSP::edge_weight_map(wm, SMSP::progress_callback(
-                                                                   progress, SMSP::method(method))))
-                                       .maximum_running_time(max_seconds)));
+    auto np = SMSP::nonlinear_solver(solver, SMSP::weight_type(weights, SMSP::edge_weight_map(wm, SMSP::progress_callback(
+                                                                  progress, SMSP::method(method)))))
+                .maximum_running_time(max_seconds);
+    if(method != SMSP::Method::NULLSPACE || optimize_name == "none") return SMSP::parameterize(mesh, spm, np);
+    if(optimize_name == "isometric")
+      return SMSP::parameterize(mesh, spm, SMSP::distortion_optimizer(SMSP::Isometric_optimizer<>(optimizer_options), np));
+    return SMSP::parameterize(mesh, spm, SMSP::distortion_optimizer(SMSP::Area_preserving_optimizer<>(optimizer_options), np));
   };
   const SMSP::Parameterization_result r =
     solver_name == "multilevel" ? solve(SMSP::Multilevel_solver<>()) : solve(SMSP::Relaxation_Newton_solver<>());
+  const bool optimized = method == SMSP::Method::NULLSPACE && optimize_name != "none";
 
   const auto d0 = std::chrono::steady_clock::now();
   const SMSP::Distortion_measures distortion = SMSP::measure_distortion(mesh, spm);
@@ -245,10 +275,15 @@ int run(int argc, char** argv)
   std::cout << "solver: " << r.solver.sweeps << " relaxation sweeps, " << r.solver.inverse_iterations
             << " inverse iterations, " << r.solver.newton_iterations << " Newton steps, residual "
             << r.solver.residual << ", min alpha " << r.solver.min_alpha << std::endl;
+  const SMSP::Optimization_report& o = r.optimization;
+  if(optimized)
+    std::cout << "optimizer (" << optimize_name << "): " << get_error_message(o.status) << ", "
+              << (o.kept_start ? "from the solver's map" : "built coarse to fine") << ", " << o.levels << " levels, "
+              << o.level_iterations << " + " << o.iterations << " Newton steps, energy " << o.start_energy << " -> "
+              << o.energy << (o.cancelled ? " (stopped by the time limit)" : "") << ", " << o.seconds << " s" << std::endl;
   print_certificate(r.certificate);
-  std::cout << "distortion: angle mean " << distortion.angle.mean << " max " << distortion.angle.max
-            << " deg; area mean " << distortion.area.mean << " max " << distortion.area.max
-            << "; edge length mean " << distortion.length.mean << " max " << distortion.length.max << std::endl;
+  print_distortion(optimized ? "distortion before optimizing" : "", o.start_distortion, optimized && o.start_energy < HUGE_VAL);
+  print_distortion("distortion", distortion, true);
   // Where a solve that did not converge fails, and how small the map is there.
   if(r.status == SMSP::ERROR_NOT_CONVERGED)
   {
@@ -282,6 +317,16 @@ int run(int argc, char** argv)
   report["min_alpha"] = r.solver.min_alpha;
   report["certificate"] = certificate_json(r.certificate);
   report["distortion"] = distortion_json(distortion);
+  if(optimized)
+  {
+    report["timings_seconds"]["optimize"] = r.timings.optimize;
+    report["optimizer"] = {{"status", get_error_message(o.status)}, {"kept_start", o.kept_start},
+                           {"levels", o.levels}, {"level_iterations", o.level_iterations},
+                           {"iterations", o.iterations}, {"cancelled", o.cancelled}, {"seconds", o.seconds},
+                           {"start_energy", o.start_energy < HUGE_VAL ? json(o.start_energy) : json(nullptr)},
+                           {"energy", o.energy < HUGE_VAL ? json(o.energy) : json(nullptr)}};
+    if(o.start_energy < HUGE_VAL) report["distortion_before"] = distortion_json(o.start_distortion);
+  }
   if(!write_report(report_file, report)) return fail("cannot write " + report_file);
   if(!r.is_valid()) return fail("NOT CERTIFIED: " + r.message + (written ? " (last iterate written to " + files[1] + ")" : ""));
   if(!written) return fail("cannot write " + files[1]);

@@ -10,11 +10,14 @@
 /// \file CGAL/surface_mesh_spherical_parameterization.h
 /// Includes every public header of the package.
 
+#include <CGAL/Surface_mesh_spherical_parameterization/Area_preserving_optimizer.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Block_LDLT.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Eigen_pattern_reusing_solver_traits.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Error_code.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/IO/read_triangle_mesh.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/Isometric_optimizer.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Multilevel_solver.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/Optimization_report.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Relaxation_Newton_solver.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Solver_report.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Stereographic_initializer.h>

@@ -52,7 +52,7 @@ tool_test(spot_two_hemispheres 0 "method two-hemispheres.*solver: 0 relaxation s
 add_test(NAME tool_report_names_method COMMAND ${CMAKE_COMMAND} -E cat ${out}/dragknob_stereo.json)
 set_tests_properties(tool_report_names_method PROPERTIES DEPENDS tool_dragknob_stereographic
                      PASS_REGULAR_EXPRESSION "\"method\": \"stereographic\"")
-tool_test(not_converged_diagnosis 1 "diagnosis: largest residual [0-9.e+-]+ at vertex [0-9]+; [0-9]+ vertices within a tenth.*NOT CERTIFIED" "--solver;multilevel;--max-seconds;0;${data}/spot.off;${out}/spot_unsolved.off")
+tool_test(not_converged_diagnosis 1 "diagnosis: largest residual [0-9.e+-]+ at vertex [0-9]+; [0-9]+ vertices within a tenth.*NOT CERTIFIED" "--solver;multilevel;--optimize;none;--max-seconds;0;${data}/spot.off;${out}/spot_unsolved.off")
 tool_test(bad_method 1 "unknown method 'foo'" "--method;foo;${data}/dragknob.off;${out}/x.off")
 tool_test(bad_weights 1 "unknown weights" "--weights;foo;${data}/dragknob.off;${out}/x.off")
 tool_test(missing_file 1 "cannot open the file" "${data}/does_not_exist.off;${out}/x.off")

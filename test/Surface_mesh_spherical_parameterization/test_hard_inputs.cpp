@@ -64,7 +64,8 @@ int main()
     // tangled). What must hold: bounded work, an honest status.
     auto spm = cone.add_property_map<V, Point_3>("v:smsp_sphere").first;
     const SMSP::Parameterization_result r =
-      SMSP::parameterize(cone, spm, CGAL::parameters::number_of_iterations(5000));
+      SMSP::parameterize(cone, spm, SMSP::nonlinear_solver(SMSP::Relaxation_Newton_solver<>(),
+                                                          CGAL::parameters::number_of_iterations(5000)));
     std::cout << "double cone, valence 1200: " << r.message << std::endl;
     SMSP_CHECK(r.is_valid() || r.status == SMSP::ERROR_NOT_CONVERGED, "double cone: converged or says it did not");
     SMSP_CHECK(r.solver.sweeps <= 5020 && r.certificate.faces == 2400, "double cone: bounded, certificate computed");

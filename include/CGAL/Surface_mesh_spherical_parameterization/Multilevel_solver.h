@@ -17,6 +17,7 @@
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/Spherical_system.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/Stop_condition.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/inverse_iteration.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/internal/reinsertion.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/tangent_newton.h>
 
 #include <CGAL/Default.h>
@@ -290,12 +291,7 @@ private:
       return internal::blend_weights(hierarchy.system(level_vertices, level_index), t);
     };
     internal::Spherical_system s = level_system();
-    // The regular tetrahedron, reflected if its faces come out negative.
-    const double c = 1. / std::sqrt(3.);
-    const Eigen::Vector3d tet[4] = {{c, c, c}, {c, -c, -c}, {-c, c, -c}, {-c, -c, c}};
-    internal::Positions xl(tet, tet + 4);
-    if(!internal::all_faces_positive(s, xl))
-      for(auto& p : xl) p = -p;
+    internal::Positions xl = internal::regular_tetrahedron(s);
     Level_report base;
     base.vertices = 4;
     double res = solve_level(s, xl, m_options.tolerance, nullptr, 0, base, r, stop);
@@ -307,15 +303,7 @@ private:
     Level_report level;
     for(std::size_t k = hierarchy.number_of_rounds(); k-- > 0;)
     {
-      const auto records = hierarchy.round_records(k);
-      for(std::size_t rec = records.second; rec-- > records.first;)
-      {
-        hierarchy.undo(rec);
-        level.failed_insertions += !place(hierarchy, hierarchy.removed_vertex(rec), x);
-      }
-      for(int pass = 0; pass < 2; ++pass)
-        for(std::size_t rec = records.first; rec < records.second; ++rec)
-          relax_vertex(hierarchy, hierarchy.removed_vertex(rec), x);
+      level.failed_insertions += internal::undo_round(hierarchy, k, x);
       const bool finest = k == 0;
       if(r.cancelled || !is_solved_level(m_growth, hierarchy.number_of_vertices(), solved, finest)) continue;
       s = level_system();
@@ -418,66 +406,6 @@ private:
     for(std::size_t i = 0; i < vertices.size(); ++i) x[vertices[i]] = xl[i];
   }
 
-  // The faces around v, with v at p, are all positive.
-  static bool star_positive(const internal::Collapse_hierarchy& h, Index v, const Eigen::Vector3d& p,
-                            const internal::Positions& x)
-  {
-    const auto& ring = h.ring(v);
-    for(std::size_t k = 0; k < ring.size(); ++k)
-      if(!internal::is_positive(p, x[ring[k].vertex], x[ring[k + 1 < ring.size() ? k + 1 : 0].vertex]))
-        return false;
-    return true;
-  }
-
-  static Eigen::Vector3d ring_average(const internal::Collapse_hierarchy& h, Index v, const internal::Positions& x)
-  {
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for(const auto& e : h.ring(v)) sum += e.weight * x[e.vertex];
-    return sum.normalized();
-  }
-
-  // Places a re-inserted vertex v (ring u, p_1, ..., p_m) so that its faces are positive:
-  // at the weighted average of its ring if possible, otherwise near u on the bisector of the
-  // wedge from p_1 to p_m, which the faces of u from p_1 to p_m fill; close enough to u,
-  // that point has positive faces. Returns false if no tried point has.
-  static bool place(const internal::Collapse_hierarchy& h, Index v, internal::Positions& x)
-  {
-    const auto& ring = h.ring(v);
-    const Eigen::Vector3d average = ring_average(h, v, x);
-    if(average.allFinite() && star_positive(h, v, average, x)) { x[v] = average; return true; }
-    const Eigen::Vector3d& u = x[ring[0].vertex];
-    const Eigen::Vector3d d1 = x[ring[1].vertex] - u, dm = x[ring.back().vertex] - u;
-    const Eigen::Vector3d e1 = (d1 - d1.dot(u) * u).normalized();
-    const Eigen::Vector3d e2 = u.cross(e1);
-    double sector = std::atan2(dm.dot(e2), dm.dot(e1));
-    if(sector <= 0) sector += 2 * CGAL_PI;
-    const Eigen::Vector3d bisector = std::cos(sector / 2) * e1 + std::sin(sector / 2) * e2;
-    double step = std::numeric_limits<double>::infinity();
-    for(std::size_t k = 1; k < ring.size(); ++k) step = (std::min)(step, (x[ring[k].vertex] - u).norm());
-    step *= 0.5;
-    for(int i = 0; i < 60 && step > 0; ++i, step *= 0.5)
-    {
-      const Eigen::Vector3d p = (u + step * bisector).normalized();
-      if(star_positive(h, v, p, x)) { x[v] = p; return true; }
-    }
-    x[v] = (u + step * bisector).normalized();
-    return false;
-  }
-
-  // Moves v toward the weighted average of its ring, as far as its faces stay positive.
-  static void relax_vertex(const internal::Collapse_hierarchy& h, Index v, internal::Positions& x)
-  {
-    const Eigen::Vector3d target = ring_average(h, v, x);
-    if(!target.allFinite()) return;
-    for(double t = 1; t > 1. / 64; t *= 0.5)
-    {
-      const Eigen::Vector3d p = ((1 - t) * x[v] + t * target).normalized();
-      if(star_positive(h, v, p, x)) { x[v] = p; return; }
-    }
-  }
-
-  // Newton steps that keep every face positive, until the residual is at most `tolerance` or
-  // Newton stops descending; returns the residual.
   // One Gauss-Seidel sweep of the damped relaxation in which a vertex moves only if its faces
   // stay positive (the neighbours of a level system are in ring order).
   static void guarded_sweep(const internal::Spherical_system& s, internal::Positions& x)

@@ -13,6 +13,7 @@
 #include <CGAL/Named_function_parameters.h>
 
 #include <Eigen/Core>
+#include <Eigen/Dense>
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -39,11 +40,19 @@ struct Distortion_statistic
 ///   the value max(s, 1/s) (1 is area preserving).
 /// - `length`: per edge, the same max(s, 1/s) of the geodesic length relative to the total
 ///   geodesic edge length against the mesh edge length relative to the total mesh edge length.
+/// - `log_area`: per face, |ln r| with r = (a' / sum a') / (a / sum a), a' the area of the chord
+///   triangle (the flat triangle of the three sphere points) and a that of the mesh triangle
+///   (0 is area preserving; 2.3 is a factor of 10); `log_area_weighted_mean` weighs it by a.
+/// - `quasi_conformal`: per face, sigma_max / sigma_min of the affine map from the mesh triangle
+///   to its chord triangle (1 is conformal).
 struct Distortion_measures
 {
-  Distortion_statistic angle;   ///< angle distortion, degrees
-  Distortion_statistic area;    ///< area distortion, ratio >= 1
-  Distortion_statistic length;  ///< edge-length distortion, ratio >= 1
+  Distortion_statistic angle;     ///< angle distortion, degrees
+  Distortion_statistic area;      ///< area distortion, ratio >= 1
+  Distortion_statistic length;    ///< edge-length distortion, ratio >= 1
+  Distortion_statistic log_area;  ///< |ln| of the relative chord-area ratio, >= 0
+  double log_area_weighted_mean = 0;  ///< mean of `log_area` weighted by the mesh areas
+  Distortion_statistic quasi_conformal;  ///< singular value ratio of the face maps, >= 1
 };
 
 namespace internal {
@@ -74,6 +83,22 @@ inline void accumulate(Distortion_statistic& s, double value, std::size_t& count
 }
 
 inline double symmetric_ratio(double s) { return s >= 1 ? s : (s > 0 ? 1 / s : HUGE_VAL); }
+
+// sigma_max / sigma_min of the affine map from the triangle p to the triangle q.
+inline double singular_value_ratio(const Eigen::Vector3d p[3], const Eigen::Vector3d q[3])
+{
+  const Eigen::Vector3d e1 = p[1] - p[0], e2 = p[2] - p[0];
+  const Eigen::Vector3d u = e1.normalized(), v = (e2 - e2.dot(u) * u).normalized();
+  Eigen::Matrix2d B;
+  B << e1.norm(), e2.dot(u), 0, e2.dot(v);
+  Eigen::Matrix<double, 3, 2> D;
+  D << q[1] - q[0], q[2] - q[0];
+  const Eigen::Matrix<double, 3, 2> J = D * B.inverse();
+  const double t = J.squaredNorm(), d = J.col(0).cross(J.col(1)).squaredNorm();
+  if(!(d > 0)) return HUGE_VAL;
+  const double largest = 0.5 * (t + std::sqrt((std::max)(0., t * t - 4 * d)));  // sigma_max^2
+  return largest / std::sqrt(d);
+}
 
 template <typename P>
 Eigen::Vector3d to_eigen3(const P& p)
@@ -111,8 +136,8 @@ Distortion_measures measure_distortion(const TriangleMesh& tm, VertexSphereMap s
   const double four_pi = 4 * 3.14159265358979323846, to_degrees = 180 / 3.14159265358979323846;
 
   Distortion_measures d;
-  std::vector<double> mesh_area, sphere_area;
-  double mesh_total = 0;
+  std::vector<double> mesh_area, sphere_area, chord_area;
+  double mesh_total = 0, chord_total = 0;
   std::size_t corners = 0, nf = 0, ne = 0;
   for(auto f : faces(tm))
   {
@@ -125,10 +150,20 @@ Distortion_measures measure_distortion(const TriangleMesh& tm, VertexSphereMap s
                            corners);
     mesh_area.push_back(0.5 * (p[1] - p[0]).cross(p[2] - p[0]).norm());
     sphere_area.push_back(internal::solid_angle(q[0], q[1], q[2]));
+    chord_area.push_back(0.5 * (q[1] - q[0]).cross(q[2] - q[0]).norm());
     mesh_total += mesh_area.back();
+    chord_total += chord_area.back();
+    internal::accumulate(d.quasi_conformal, internal::singular_value_ratio(p, q), nf);
   }
+  nf = 0;
   for(std::size_t f = 0; f < mesh_area.size(); ++f)
+  {
     internal::accumulate(d.area, internal::symmetric_ratio((sphere_area[f] / four_pi) / (mesh_area[f] / mesh_total)), nf);
+    const double log_area = std::abs(std::log((chord_area[f] / chord_total) / (mesh_area[f] / mesh_total)));
+    d.log_area.mean += log_area;
+    d.log_area.max = (std::max)(d.log_area.max, log_area);
+    d.log_area_weighted_mean += log_area * mesh_area[f] / mesh_total;
+  }
 
   std::vector<double> mesh_length, sphere_length;
   double mesh_sum = 0, sphere_sum = 0;
@@ -144,7 +179,12 @@ Distortion_measures measure_distortion(const TriangleMesh& tm, VertexSphereMap s
     internal::accumulate(d.length, internal::symmetric_ratio((sphere_length[e] / sphere_sum) / (mesh_length[e] / mesh_sum)), ne);
 
   if(corners > 0) d.angle.mean /= double(corners);
-  if(nf > 0) d.area.mean /= double(nf);
+  if(nf > 0)
+  {
+    d.area.mean /= double(nf);
+    d.log_area.mean /= double(nf);
+    d.quasi_conformal.mean /= double(nf);
+  }
   if(ne > 0) d.length.mean /= double(ne);
   return d;
 }

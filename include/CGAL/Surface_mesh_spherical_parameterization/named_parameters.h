@@ -51,6 +51,7 @@ enum progress_callback_t { progress_callback };
 enum nonlinear_solver_t { nonlinear_solver };
 enum initializer_t { initializer };
 enum method_t { method };
+enum distortion_optimizer_t { distortion_optimizer };
 } // namespace smsp_np
 
 #define CGAL_SMSP_NAMED_PARAMETER(NAME)                                                          \
@@ -78,7 +79,7 @@ template <typename T, typename NP> unspecified_type tolerance(const T& value, co
 /// \brief named parameter: a <code>#Progress_callback</code>; returning `false` cancels the solve.
 template <typename T, typename NP> unspecified_type progress_callback(const T& value, const NP& base);
 /// \ingroup PkgSphericalParameterizationMainFunction
-/// \brief named parameter: a model of `SphericalNonlinearSolver` (default `Relaxation_Newton_solver<>`).
+/// \brief named parameter: a model of `SphericalNonlinearSolver` (default `Multilevel_solver<>`).
 template <typename T, typename NP> unspecified_type nonlinear_solver(const T& value, const NP& base);
 /// \ingroup PkgSphericalParameterizationMainFunction
 /// \brief named parameter: a model of `SphericalInitializer` (default `Stereographic_initializer<>`).
@@ -86,6 +87,9 @@ template <typename T, typename NP> unspecified_type initializer(const T& value, 
 /// \ingroup PkgSphericalParameterizationMainFunction
 /// \brief named parameter: a <code>#Method</code> (default `Method::NULLSPACE`).
 template <typename T, typename NP> unspecified_type method(const T& value, const NP& base);
+/// \ingroup PkgSphericalParameterizationMainFunction
+/// \brief named parameter: a model of `SphericalMapOptimizer` run after the solve (default: none).
+template <typename T, typename NP> unspecified_type distortion_optimizer(const T& value, const NP& base);
 #else
 CGAL_SMSP_NAMED_PARAMETER(weight_type)
 CGAL_SMSP_NAMED_PARAMETER(edge_weight_map)
@@ -95,6 +99,7 @@ CGAL_SMSP_NAMED_PARAMETER(progress_callback)
 CGAL_SMSP_NAMED_PARAMETER(nonlinear_solver)
 CGAL_SMSP_NAMED_PARAMETER(initializer)
 CGAL_SMSP_NAMED_PARAMETER(method)
+CGAL_SMSP_NAMED_PARAMETER(distortion_optimizer)
 #endif
 
 #undef CGAL_SMSP_NAMED_PARAMETER

@@ -10,6 +10,7 @@
 
 #include <CGAL/Surface_mesh_spherical_parameterization/Error_code.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Multilevel_solver.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/Optimization_report.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Relaxation_Newton_solver.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Stereographic_initializer.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/run_baseline.h>
@@ -54,6 +55,7 @@ struct Stage_timings
   double initial = 0;   ///< the initializer
   double solve = 0;     ///< the nonlinear solver
   double certify = 0;   ///< `certify_spherical_embedding()`
+  double optimize = 0;  ///< the `distortion_optimizer`, if one was given
 };
 
 /// \ingroup PkgSphericalParameterizationMainFunction
@@ -66,6 +68,7 @@ struct Parameterization_result
   Weights_report weights;        ///< the weights used
   Solver_report solver;          ///< iterations and residual
   Certificate certificate;       ///< the exact certificate of the output
+  Optimization_report optimization;  ///< what the `distortion_optimizer` did, if one was given
   Stage_timings timings;         ///< time per stage
 
   /// returns `true` if `status == OK`.
@@ -123,7 +126,7 @@ struct Parameterization_result
 ///     \cgalParamDefault{`Method::NULLSPACE`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{initializer}
-///     \cgalParamDescription{the start of the solver (not used by `Multilevel_solver`, which builds its
+///     \cgalParamDescription{the start of the solver (not used by the default `Multilevel_solver`, which builds its
 ///       own); for a baseline method, the baseline's map, which must then be a `Stereographic_initializer`
 ///       or a `Two_hemispheres_initializer` as the method says (else `ERROR_INVALID_PARAMETER`), for
 ///       example to give a cut}
@@ -133,12 +136,13 @@ struct Parameterization_result
 ///   \cgalParamNBegin{nonlinear_solver}
 ///     \cgalParamDescription{the solver of the 4n equations}
 ///     \cgalParamType{a model of `SphericalNonlinearSolver`}
-///     \cgalParamDefault{`Relaxation_Newton_solver<>`}
+///     \cgalParamDefault{`Multilevel_solver<>`, which certified every development mesh with every weight;
+///       `Relaxation_Newton_solver<>` starts from the `initializer`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{tolerance}
 ///     \cgalParamDescription{the residual to reach}
 ///     \cgalParamType{`double`}
-///     \cgalParamDefault{the solver's, 1e-10 for the default solver}
+///     \cgalParamDefault{the solver's, 1e-10 for both solvers of the package}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{number_of_iterations}
 ///     \cgalParamDescription{the limit on relaxation sweeps}
@@ -148,6 +152,14 @@ struct Parameterization_result
 ///   \cgalParamNBegin{maximum_running_time}
 ///     \cgalParamDescription{a time limit for the solve, in seconds}
 ///     \cgalParamType{`double`}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{distortion_optimizer}
+///     \cgalParamDescription{lowers the distortion after the solve: `optimize()` from the solver's
+///       map if it is certified, otherwise `build()` (the nullspace map of a long protrusion cannot be
+///       represented in double precision); the status is then `OK` if the optimizer's map is certified
+///       bijective, whether or not the solver converged, and `certificate` is that of the optimized map}
+///     \cgalParamType{a model of `SphericalMapOptimizer`, e.g. `Area_preserving_optimizer<>`}
 ///     \cgalParamDefault{none}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{progress_callback}
@@ -206,7 +218,7 @@ Parameterization_result parameterize(TriangleMesh& tm, VertexSphereMap spm,
   if(method != Method::NULLSPACE)
     return internal::run_baseline(method, get_parameter(np, smsp_np::initializer), tm, vim, vpm, wm, spm, r);
 
-  auto solver = choose_parameter(get_parameter(np, smsp_np::nonlinear_solver), Relaxation_Newton_solver<>());
+  auto solver = choose_parameter(get_parameter(np, smsp_np::nonlinear_solver), Multilevel_solver<>());
   if constexpr(internal::uses_initial_embedding<decltype(solver)>::value)
   {
     t = Clock::now();
@@ -228,6 +240,21 @@ Parameterization_result parameterize(TriangleMesh& tm, VertexSphereMap spm,
   t = Clock::now();
   r.certificate = certify_spherical_embedding(tm, spm);
   r.timings.certify = since(t);
+
+  if constexpr(!is_default_parameter<NamedParameters, smsp_np::distortion_optimizer_t>::value)
+  {
+    t = Clock::now();
+    auto optimizer = get_parameter(np, smsp_np::distortion_optimizer);
+    r.optimization = r.certificate.is_bijective ? optimizer.optimize(tm, vim, vpm, spm) : optimizer.build(tm, vim, vpm, spm);
+    r.timings.optimize = since(t);
+    if(r.optimization.is_valid())
+    {
+      r.certificate = certify_spherical_embedding(tm, spm);
+      const std::string state = "energy " + internal::format_double(r.optimization.start_energy) + " -> "
+                                + internal::format_double(r.optimization.energy) + ", certificate: " + r.certificate.verdict();
+      if(r.certificate.is_bijective) return finish(OK, "certified bijective; optimized, " + state);
+    }
+  }
 
   const std::string state = "residual " + internal::format_double(r.solver.residual) + ", certificate: " + r.certificate.verdict();
   if(r.solver.status != OK)

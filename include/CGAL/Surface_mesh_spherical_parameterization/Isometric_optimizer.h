@@ -1,0 +1,91 @@
+// Copyright (c) 2026 The Surface_mesh_spherical_parameterization authors.
+// This file is part of Surface_mesh_spherical_parameterization, a CGAL-style package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : Surface_mesh_spherical_parameterization developers
+
+#ifndef CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_ISOMETRIC_OPTIMIZER_H
+#define CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_ISOMETRIC_OPTIMIZER_H
+
+/// \file Isometric_optimizer.h
+
+#include <CGAL/Surface_mesh_spherical_parameterization/Optimization_report.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/internal/optimize_spherical_map.h>
+
+#include <CGAL/Default.h>
+
+namespace CGAL {
+namespace Surface_mesh_spherical_parameterization {
+
+/// \ingroup PkgSphericalParameterizationOptimizers
+/// \brief moves a certified spherical map toward an isometric one, keeping it certified.
+///
+/// The energy is the mean over the faces of the symmetric Dirichlet energy
+/// |J|^2 + |J^-1|^2 of the affine map J from the mesh triangle (the mesh scaled to the area of
+/// the unit sphere) to its chord triangle: it balances angle and area distortion and is
+/// infinite at zero area; plus a barrier that keeps each face within a hemisphere. It is
+/// minimized as by `Area_preserving_optimizer`: projected Newton steps in the tangent planes,
+/// a line search that accepts only steps keeping every face positive (exact orientation test),
+/// coarse to fine.
+///
+/// \tparam SparseLinearAlgebraTraits_d a model of `SparseLinearAlgebraWithFactorTraits_d` for
+///         symmetric positive definite systems; `%Default` is
+///         `Eigen_pattern_reusing_solver_traits<Block_LDLT>`
+///
+/// \cgalModels `SphericalMapOptimizer`
+template <typename SparseLinearAlgebraTraits_d = CGAL::Default>
+class Isometric_optimizer
+#ifndef DOXYGEN_RUNNING
+  : public internal::Sphere_map_optimizer_base<SparseLinearAlgebraTraits_d>
+#endif
+{
+  typedef internal::Sphere_map_optimizer_base<SparseLinearAlgebraTraits_d> Base;
+
+public:
+#ifndef DOXYGEN_RUNNING
+  typedef typename Base::Linear_solver Linear_solver;
+#else
+  /// the sparse linear solver
+  typedef SparseLinearAlgebraTraits_d Linear_solver;
+  /// the limits, to read or change.
+  Optimizer_options& options();
+#endif
+
+  /// creates an optimizer with the given limits and linear solver.
+  explicit Isometric_optimizer(const Optimizer_options& options = Optimizer_options(),
+                               const Linear_solver& linear_solver = Linear_solver())
+    : Base(options, linear_solver)
+  {}
+
+  /// lowers the distortion of the certified map in `spm`: builds a map coarse to fine on the
+  /// collapse hierarchy of `tm`, optimizing every level, and keeps it if its energy is lower than
+  /// that of the start; otherwise Newton steps continue from the start. Every accepted step keeps
+  /// every face positive (exact test), and the result is certified before it is written: the map
+  /// is never more distorted, in this energy, than the start. If the start is not certified,
+  /// returns `ERROR_NOT_BIJECTIVE` and leaves `spm` untouched; if the time limit or the progress
+  /// callback stops it, `spm` holds the best certified map so far.
+  ///
+  /// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`, a closed genus-0
+  ///         triangle mesh with faces of positive area (see `validate_triangle_mesh()`)
+  /// \tparam VertexIndexMap a model of `ReadablePropertyMap` from vertices to indices 0..n-1
+  /// \tparam VertexPointMap a model of `ReadablePropertyMap` from vertices to the mesh points
+  /// \tparam VertexSphereMap a model of `ReadWritePropertyMap` from vertices to `Point_3`
+  template <typename TriangleMesh, typename VertexIndexMap, typename VertexPointMap, typename VertexSphereMap>
+  Optimization_report optimize(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm, VertexSphereMap spm)
+  {
+    return this->run(internal::Symmetric_dirichlet_terms(), true, tm, vim, vpm, spm);
+  }
+
+  /// builds a map from scratch, coarse to fine as `optimize()` does, for meshes whose nullspace
+  /// map cannot be represented in double precision (long protrusions) or was not certified;
+  /// returns `ERROR_NOT_CONVERGED` (`spm` untouched) if stopped before the input mesh.
+  template <typename TriangleMesh, typename VertexIndexMap, typename VertexPointMap, typename VertexSphereMap>
+  Optimization_report build(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm, VertexSphereMap spm)
+  {
+    return this->run(internal::Symmetric_dirichlet_terms(), false, tm, vim, vpm, spm);
+  }
+};
+
+} // namespace Surface_mesh_spherical_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_ISOMETRIC_OPTIMIZER_H

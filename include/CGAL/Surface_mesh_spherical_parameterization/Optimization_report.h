@@ -1,0 +1,72 @@
+// Copyright (c) 2026 The Surface_mesh_spherical_parameterization authors.
+// This file is part of Surface_mesh_spherical_parameterization, a CGAL-style package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : Surface_mesh_spherical_parameterization developers
+
+#ifndef CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_OPTIMIZATION_REPORT_H
+#define CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_OPTIMIZATION_REPORT_H
+
+/// \file Optimization_report.h
+
+#include <CGAL/Surface_mesh_spherical_parameterization/Error_code.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/Solver_report.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/distortion.h>
+
+#include <cstddef>
+#include <limits>
+
+namespace CGAL {
+namespace Surface_mesh_spherical_parameterization {
+
+/// \ingroup PkgSphericalParameterizationOptimizers
+/// \brief the limits of a model of `SphericalMapOptimizer`.
+struct Optimizer_options
+{
+  /// Newton steps on the input mesh; each is one factorization of a 2n x 2n system.
+  std::size_t max_iterations = 30;
+  /// Newton steps on each coarser level of the build.
+  std::size_t max_level_iterations = 20;
+  /// the optimization of a level stops once three steps in a row each lowered the energy by
+  /// less than this fraction (on the input mesh: a tenth of it)
+  double level_tolerance = 1e-3;
+  /// the levels of the build optimized by Newton grow by this factor (every round of the
+  /// collapse hierarchy moves its re-inserted vertices)
+  double growth = 2;
+  double max_seconds = std::numeric_limits<double>::infinity();  ///< time limit
+  /// called about every `progress_interval` seconds with the steps taken
+  /// (`Solver_progress::newton_iterations`) and the energy (`Solver_progress::residual`);
+  /// returning `false` stops the optimization with the best certified map so far
+  Progress_callback progress;
+  double progress_interval = 1.0;  ///< seconds between two calls of `progress`
+};
+
+/// \ingroup PkgSphericalParameterizationOptimizers
+/// \brief what a model of `SphericalMapOptimizer` did.
+struct Optimization_report
+{
+  /// `OK` if the sphere map holds a certified bijective map (never more distorted, in the
+  /// optimizer's energy, than a given start); `ERROR_NOT_BIJECTIVE` if the given start was not
+  /// certified (the map is then untouched); `ERROR_NOT_CONVERGED` if a build from scratch was
+  /// stopped before it reached the input mesh; `ERROR_INVALID_PARAMETER` for a mesh that is not
+  /// a closed genus-0 triangle mesh with faces of positive area; `ERROR_LINEAR_SOLVER` if no
+  /// step could be solved
+  Error_code status = ERROR_NOT_CONVERGED;
+  std::size_t iterations = 0;        ///< Newton steps accepted on the input mesh
+  std::size_t level_iterations = 0;  ///< Newton steps accepted on the coarser levels of the build
+  std::size_t levels = 0;            ///< levels optimized by Newton in the build, the input mesh included
+  /// the energy of the start (infinite if none was given), and of the result
+  double start_energy = std::numeric_limits<double>::infinity(), energy = std::numeric_limits<double>::infinity();
+  bool kept_start = false;  ///< the result descends from the given start rather than from the build
+  bool cancelled = false;   ///< the time limit or the progress callback stopped the optimization
+  double seconds = 0;       ///< time spent
+  Distortion_measures start_distortion;  ///< the distortion of the start (if one was given)
+  Distortion_measures distortion;        ///< the distortion of the result
+
+  /// returns `true` if `status == OK`.
+  bool is_valid() const { return status == OK; }
+};
+
+} // namespace Surface_mesh_spherical_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_OPTIMIZATION_REPORT_H

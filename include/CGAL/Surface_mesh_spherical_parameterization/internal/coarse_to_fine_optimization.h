@@ -1,0 +1,136 @@
+// Copyright (c) 2026 The Surface_mesh_spherical_parameterization authors.
+// This file is part of Surface_mesh_spherical_parameterization, a CGAL-style package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : Surface_mesh_spherical_parameterization developers
+
+#ifndef CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_INTERNAL_COARSE_TO_FINE_OPTIMIZATION_H
+#define CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_INTERNAL_COARSE_TO_FINE_OPTIMIZATION_H
+
+#include <CGAL/Surface_mesh_spherical_parameterization/internal/Collapse_hierarchy.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/internal/reinsertion.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/internal/sphere_map_newton.h>
+
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_spherical_parameterization {
+namespace internal {
+
+struct Coarse_to_fine_counts
+{
+  std::size_t levels = 0;            // levels optimized, the input mesh included
+  std::size_t level_iterations = 0;  // Newton steps on the levels below the input mesh
+  std::size_t iterations = 0;        // Newton steps on the input mesh
+  std::size_t failed_insertions = 0;
+  bool solver_failed = false;
+};
+
+// Per face of the level system `s`, the sum over its corners of the corner's lumped area
+// divided by its degree.
+inline std::vector<double> level_face_areas(const Spherical_system& s, const std::vector<Collapse_hierarchy::Index>& level_vertices,
+                                            const std::vector<double>& lumped)
+{
+  std::vector<double> area(s.faces.size(), 0.);
+  for(std::size_t f = 0; f < s.faces.size(); ++f)
+    for(std::size_t i : s.faces[f]) area[f] += lumped[level_vertices[i]] / double(s.offset[i + 1] - s.offset[i]);
+  return area;
+}
+
+// Builds a map of the mesh (`rings`, the input positions `mesh`) coarse to fine on its collapse
+// hierarchy, lowering `level_energy` on every level that has grown by `growth` and `energy` on
+// the input mesh (the levels are area-balanced whatever the final energy: the symmetric
+// Dirichlet energy of the levels' stand-in triangles lost the horse's legs at 26k vertices):
+// the map of each level is optimized while the level is coarse, so that long protrusions are
+// never squeezed (the nullspace map of a tube shrinks exponentially with its length). A level
+// whose coarse triangles have no area in 3D (points of the input on a line) is not optimized.
+// Returns false if the build stopped before the input mesh (`stop()`); x then holds no map.
+template <typename LinearSolver, typename Energy, typename Stop>
+bool optimize_coarse_to_fine(std::vector<Collapse_hierarchy::Ring> rings, const Positions& mesh,
+                             const Energy& energy, const Area_terms& level_energy, double growth, std::size_t level_iterations,
+                             std::size_t max_iterations, double relative_tolerance, double level_tolerance,
+                             LinearSolver& solver,
+                             Positions& x, Coarse_to_fine_counts& counts, Stop stop)
+{
+  typedef Collapse_hierarchy::Index Index;
+  typedef typename Sphere_map_newton<LinearSolver>::Result Newton_result;
+  const std::size_t n = rings.size();
+  Collapse_hierarchy hierarchy(std::move(rings));
+  // The area each vertex of a level stands for: its third of the input faces around it, plus
+  // that of the vertices collapsed into it.
+  std::vector<double> lumped(n, 0.);
+  for(std::size_t v = 0; v < n; ++v)
+    for(std::size_t k = 0; k < hierarchy.ring(Index(v)).size(); ++k)
+    {
+      const auto& ring = hierarchy.ring(Index(v));
+      const Eigen::Vector3d& a = mesh[ring[k].vertex];
+      const Eigen::Vector3d& b = mesh[ring[k + 1 < ring.size() ? k + 1 : 0].vertex];
+      lumped[v] += (a - mesh[v]).cross(b - mesh[v]).norm() / 6;
+    }
+  if(n < 4 || !hierarchy.simplify()) return false;
+  for(std::size_t rec = 0; rec < n - 4; ++rec)
+    lumped[hierarchy.removed_ring_begin(rec)->vertex] += lumped[hierarchy.removed_vertex(rec)];
+  std::vector<Index> level_vertices, level_index;
+  Spherical_system s = hierarchy.system(level_vertices, level_index);
+  x.assign(n, Eigen::Vector3d::Zero());
+  const Positions tetrahedron = regular_tetrahedron(s);
+  for(std::size_t i = 0; i < 4; ++i) x[level_vertices[i]] = tetrahedron[i];
+  std::size_t solved = 4;
+  for(std::size_t k = hierarchy.number_of_rounds(); k-- > 0;)
+  {
+    if(stop()) return false;
+    counts.failed_insertions += undo_round(hierarchy, k, x);
+    const auto records = hierarchy.round_records(k);
+    for(std::size_t rec = records.second; rec-- > records.first;)
+      lumped[hierarchy.removed_ring_begin(rec)->vertex] -= lumped[hierarchy.removed_vertex(rec)];
+    const bool finest = k == 0;
+    s = hierarchy.system(level_vertices, level_index);
+    Positions xl(s.n);
+    for(std::size_t i = 0; i < s.n; ++i) xl[i] = x[level_vertices[i]];
+    // Below the input mesh, a face stands for a share of the vertices' areas, not for its
+    // triangle in 3D (which may be a sliver across the shape).
+    Distortion_problem problem;
+    bool made = false;
+    if(finest)
+    {
+      Positions level_mesh(s.n);
+      for(std::size_t i = 0; i < s.n; ++i) level_mesh[i] = mesh[level_vertices[i]];
+      made = make_distortion_problem(level_mesh, s.faces, problem);
+    }
+    else
+      made = make_equilateral_problem(s.faces, level_face_areas(s, level_vertices, lumped), problem);
+    if(!made) continue;
+    Sphere_map_newton<LinearSolver> newton(problem, s.n, solver);
+    // Every round, the re-inserted vertices move off the spots where they were placed (beside
+    // the vertex they were collapsed into, with faces of almost no area), so that the next
+    // round has room to insert.
+    std::vector<std::size_t> inserted;
+    for(std::size_t rec = records.first; rec < records.second; ++rec)
+      inserted.push_back(level_index[hierarchy.removed_vertex(rec)]);
+    Newton_result r;
+    if(finest)
+    {
+      newton.local_sweeps(energy, xl, inserted, 2);
+      r = newton.run(energy, xl, max_iterations, relative_tolerance, stop);
+    }
+    else
+      newton.local_sweeps(level_energy, xl, inserted, 2);
+    if(!finest && double(s.n) >= growth * double(solved))
+      r = newton.run(level_energy, xl, level_iterations, level_tolerance, stop);
+    if(finest || double(s.n) >= growth * double(solved))
+    {
+      solved = s.n;
+      (finest ? counts.iterations : counts.level_iterations) += r.iterations;
+      counts.solver_failed = counts.solver_failed || r.solver_failed;
+      ++counts.levels;
+    }
+    for(std::size_t i = 0; i < s.n; ++i) x[level_vertices[i]] = xl[i];
+  }
+  return true;
+}
+
+} // namespace internal
+} // namespace Surface_mesh_spherical_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_INTERNAL_COARSE_TO_FINE_OPTIMIZATION_H
