@@ -20,7 +20,7 @@ if(NOT BUILD_TESTING)
   return()
 endif()
 
-foreach(t test_validation test_weights test_certificate test_solver test_hard_inputs test_baselines)
+foreach(t test_validation test_weights test_certificate test_solver test_hard_inputs test_baselines test_optimizer)
   create_single_source_cgal_program("${t}.cpp")
   target_link_libraries(${t} PRIVATE Surface_mesh_spherical_parameterization)
   target_compile_definitions(${t} PRIVATE SMSP_SHARED_MESHES_DEFAULT="${SMSP_SHARED_MESHES}")

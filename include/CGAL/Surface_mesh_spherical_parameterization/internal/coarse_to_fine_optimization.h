@@ -11,6 +11,7 @@
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/sphere_map_newton.h>
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -76,11 +77,17 @@ bool optimize_coarse_to_fine(std::vector<Collapse_hierarchy::Ring> rings, const 
   const Positions tetrahedron = regular_tetrahedron(s);
   for(std::size_t i = 0; i < 4; ++i) x[level_vertices[i]] = tetrahedron[i];
   std::size_t solved = 4;
-  for(std::size_t k = hierarchy.number_of_rounds(); k-- > 0;)
+  // From the tetrahedron (k = number of rounds, nothing to undo: optimized if it is the input).
+  const std::size_t rounds = hierarchy.number_of_rounds();
+  for(std::size_t k = rounds + 1; k-- > 0;)
   {
     if(stop()) return false;
-    counts.failed_insertions += undo_round(hierarchy, k, x);
-    const auto records = hierarchy.round_records(k);
+    std::pair<std::size_t, std::size_t> records(0, 0);
+    if(k < rounds)
+    {
+      counts.failed_insertions += undo_round(hierarchy, k, x);
+      records = hierarchy.round_records(k);
+    }
     for(std::size_t rec = records.second; rec-- > records.first;)
       lumped[hierarchy.removed_ring_begin(rec)->vertex] -= lumped[hierarchy.removed_vertex(rec)];
     const bool finest = k == 0;

@@ -109,6 +109,11 @@ Optimization_report optimize_spherical_map(const TriangleMesh& tm, VertexIndexMa
     if(!built) return finish(progress.cancelled ? ERROR_NOT_CONVERGED : ERROR_INVALID_PARAMETER);
     return finish(counts.solver_failed ? ERROR_LINEAR_SOLVER : ERROR_NOT_BIJECTIVE);
   }
+  if(report.kept_start && report.iterations == 0)  // nothing better found: the start as it was
+  {
+    report.distortion = report.start_distortion;
+    return finish(OK);
+  }
   std::vector<Point> before;
   for(auto v : vertices(tm)) before.push_back(get(spm, v));
   for(auto v : vertices(tm))

@@ -1,0 +1,185 @@
+// The distortion optimizers: lower energy, certified maps, the start refused when it is not
+// certified, the limits, invariance under scaling and mirroring, the icosphere kept in place,
+// and a tube too long for the nullspace map.
+#include "test_support.h"
+
+#include <CGAL/Surface_mesh_spherical_parameterization/IO/read_triangle_mesh.h>
+#include <CGAL/surface_mesh_spherical_parameterization.h>
+
+#include <CGAL/boost/graph/generators.h>
+#include <CGAL/subdivision_method_3.h>
+
+#include <cmath>
+#include <vector>
+
+namespace SMSP = CGAL::Surface_mesh_spherical_parameterization;
+typedef Mesh::Vertex_index V;
+
+// A closed tube of `around` vertices per ring and `rings` rings of radius 1, one edge length
+// apart, capped by a vertex at each end: `rings` / `around` is its length in circumferences.
+static Mesh capped_tube(int around, int rings)
+{
+  Mesh m;
+  const double pi = 3.14159265358979323846, step = 2 * pi / around;
+  std::vector<V> v;
+  for(int r = 0; r < rings; ++r)
+    for(int k = 0; k < around; ++k)
+    {
+      const double a = step * (k + 0.5 * (r % 2));
+      v.push_back(m.add_vertex(Point_3(std::cos(a), std::sin(a), r * step)));
+    }
+  const V bottom = m.add_vertex(Point_3(0, 0, -step)), top = m.add_vertex(Point_3(0, 0, rings * step));
+  auto at = [&](int r, int k) { return v[r * around + (k % around + around) % around]; };
+  for(int r = 0; r + 1 < rings; ++r)
+    for(int k = 0; k < around; ++k)
+    {
+      const int shift = r % 2;  // odd rings are turned by half a step
+      m.add_face(at(r, k), at(r, k + 1), at(r + 1, k + shift));
+      m.add_face(at(r, k + 1), at(r + 1, k + 1 + shift), at(r + 1, k + shift));
+    }
+  for(int k = 0; k < around; ++k)
+  {
+    m.add_face(bottom, at(0, k + 1), at(0, k));
+    m.add_face(top, at(rings - 1, k), at(rings - 1, k + 1));
+  }
+  return m;
+}
+
+static Mesh read(const char* file)
+{
+  Mesh m;
+  SMSP::IO::read_triangle_mesh(file, m);
+  return m;
+}
+
+// The nullspace map of `m` (Tutte weights, the default solver) in `spm`.
+template <typename Map>
+static bool nullspace_map(Mesh& m, Map spm)
+{
+  return SMSP::parameterize(m, spm).is_valid();
+}
+
+template <typename Optimizer>
+static void check_lowers(const char* file, Optimizer optimizer, const char* name)
+{
+  Mesh m = read(file);
+  auto spm = m.add_property_map<V, Point_3>("v:s").first;
+  SMSP_CHECK(nullspace_map(m, spm), file << ": nullspace map");
+  const SMSP::Optimization_report r = optimizer.optimize(m, get(CGAL::vertex_index, m), m.points(), spm);
+  std::cout << file << " " << name << ": energy " << r.start_energy << " -> " << r.energy << ", ln-area mean "
+            << r.start_distortion.log_area.mean << " -> " << r.distortion.log_area.mean << ", quasi-conformal mean "
+            << r.start_distortion.quasi_conformal.mean << " -> " << r.distortion.quasi_conformal.mean << std::endl;
+  SMSP_CHECK(r.is_valid() && r.energy <= r.start_energy, file << " " << name << ": energy lowered");
+  SMSP_CHECK(SMSP::certify_spherical_embedding(m, spm).is_bijective, file << " " << name << ": certified");
+  SMSP_CHECK(r.distortion.log_area.mean < r.start_distortion.log_area.mean,
+             file << " " << name << ": less area distortion");
+}
+
+int main()
+{
+  const char* meshes[] = {"data/dragknob.off", "data/spot.off"};
+  for(const char* file : meshes)
+  {
+    check_lowers(file, SMSP::Area_preserving_optimizer<>(), "area");
+    check_lowers(file, SMSP::Isometric_optimizer<>(), "isometric");
+  }
+
+  // The tetrahedron: a single level, optimized.
+  {
+    Mesh m;
+    CGAL::make_tetrahedron(Point_3(0, 0, 0), Point_3(3, 0, 0), Point_3(0, 3, 0), Point_3(0.5, 0.5, 1), m);
+    auto spm = m.add_property_map<V, Point_3>("v:s").first;
+    SMSP_CHECK(nullspace_map(m, spm), "tetrahedron: nullspace map");
+    const SMSP::Optimization_report r =
+      SMSP::Area_preserving_optimizer<>().optimize(m, get(CGAL::vertex_index, m), m.points(), spm);
+    SMSP_CHECK(r.is_valid() && r.energy <= r.start_energy && SMSP::certify_spherical_embedding(m, spm).is_bijective,
+               "tetrahedron: lowered and certified, energy " << r.start_energy << " -> " << r.energy);
+  }
+
+  // An icosphere mapped to itself has no distortion; the optimizer keeps it so (up to a rotation).
+  {
+    Mesh m;
+    CGAL::make_icosahedron(m, Point_3(0, 0, 0), 1.);
+    CGAL::Subdivision_method_3::Loop_subdivision(m, CGAL::parameters::number_of_iterations(2));
+    auto spm = m.add_property_map<V, Point_3>("v:s").first;
+    for(V v : vertices(m))
+    {
+      const double l = std::sqrt(CGAL::squared_distance(m.point(v), Point_3(CGAL::ORIGIN)));
+      m.point(v) = Point_3(m.point(v).x() / l, m.point(v).y() / l, m.point(v).z() / l);
+      spm[v] = m.point(v);
+    }
+    const SMSP::Optimization_report r =
+      SMSP::Area_preserving_optimizer<>().optimize(m, get(CGAL::vertex_index, m), m.points(), spm);
+    SMSP_CHECK(r.is_valid() && r.distortion.log_area.max < 1e-2 && r.distortion.quasi_conformal.max < 1.02,
+               "icosphere: ln-area max " << r.distortion.log_area.max << ", quasi-conformal max "
+                                         << r.distortion.quasi_conformal.max);
+  }
+
+  // Scaled and mirrored copies of spot get the same distortion.
+  {
+    SMSP::Distortion_measures d[3];
+    for(int k = 0; k < 3; ++k)
+    {
+      Mesh m = read("data/spot.off");
+      for(V v : vertices(m))
+      {
+        const Point_3& p = m.point(v);
+        m.point(v) = k == 1 ? Point_3(1000 * p.x(), 1000 * p.y(), 1000 * p.z()) : k == 2 ? Point_3(-p.x(), p.y(), p.z()) : p;
+      }
+      auto spm = m.add_property_map<V, Point_3>("v:s").first;
+      const SMSP::Parameterization_result r =
+        SMSP::parameterize(m, spm, SMSP::distortion_optimizer(SMSP::Area_preserving_optimizer<>()));
+      SMSP_CHECK(r.is_valid() && r.optimization.is_valid(), "spot copy " << k << ": " << r.message);
+      d[k] = r.optimization.distortion;
+    }
+    for(int k = 1; k < 3; ++k)
+      SMSP_CHECK(std::abs(d[k].log_area.mean - d[0].log_area.mean) < 1e-6 * d[0].log_area.mean
+                   && std::abs(d[k].quasi_conformal.mean - d[0].quasi_conformal.mean) < 1e-6 * d[0].quasi_conformal.mean,
+                 (k == 1 ? "scaled" : "mirrored") << " spot: ln-area mean " << d[k].log_area.mean << " against "
+                                                  << d[0].log_area.mean);
+  }
+
+  // A start that is not certified is refused, the map untouched; the time limit keeps the start.
+  {
+    Mesh m = read("data/spot.off");
+    auto spm = m.add_property_map<V, Point_3>("v:s").first;
+    for(V v : vertices(m)) spm[v] = m.point(v);  // the mesh itself: not a sphere map
+    SMSP::Optimization_report r = SMSP::Area_preserving_optimizer<>().optimize(m, get(CGAL::vertex_index, m), m.points(), spm);
+    bool untouched = true;
+    for(V v : vertices(m)) untouched = untouched && spm[v] == m.point(v);
+    SMSP_CHECK(r.status == SMSP::ERROR_NOT_BIJECTIVE && untouched, "folded start refused, map untouched");
+
+    SMSP_CHECK(nullspace_map(m, spm), "spot: nullspace map");
+    std::vector<Point_3> start;
+    for(V v : vertices(m)) start.push_back(spm[v]);
+    SMSP::Optimizer_options limits;
+    limits.max_seconds = 0;
+    r = SMSP::Area_preserving_optimizer<>(limits).optimize(m, get(CGAL::vertex_index, m), m.points(), spm);
+    std::size_t k = 0;
+    for(V v : vertices(m)) untouched = untouched && spm[v] == start[k++];
+    SMSP_CHECK(r.is_valid() && r.cancelled && r.kept_start && untouched
+                 && SMSP::certify_spherical_embedding(m, spm).is_bijective,
+               "time limit: the certified start kept, " << SMSP::get_error_message(r.status));
+    r = SMSP::Area_preserving_optimizer<>(limits).build(m, get(CGAL::vertex_index, m), m.points(), spm);
+    SMSP_CHECK(r.status == SMSP::ERROR_NOT_CONVERGED && r.cancelled, "time limit: no build");
+  }
+
+  // A tube 10 circumferences long: its nullspace map would shrink the far end by about
+  // exp(-2 pi 10), beyond double precision; the optimizer builds a certified map of it.
+  {
+    Mesh tube = capped_tube(12, 120);
+    auto spm = tube.add_property_map<V, Point_3>("v:s").first;
+    SMSP::Optimizer_options options;
+    options.max_iterations = std::getenv("TUBE_ITS") ? std::atoi(std::getenv("TUBE_ITS")) : 30;
+    SMSP::Area_preserving_optimizer<> opt(options);
+    if(std::getenv("CW")) opt.conformal_weight() = std::atof(std::getenv("CW"));
+    const SMSP::Parameterization_result r = SMSP::parameterize(
+      tube, spm, SMSP::distortion_optimizer(opt, CGAL::parameters::maximum_running_time(20.)));
+    std::cout << "tube iterations " << r.optimization.level_iterations << " + " << r.optimization.iterations << ", " << r.optimization.seconds << " s\n";
+    const SMSP::Distortion_measures& d = r.optimization.distortion;
+    std::cout << "tube, " << num_vertices(tube) << " vertices: " << r.message << "; ln-area mean " << d.log_area.mean
+              << " max " << d.log_area.max << std::endl;
+    SMSP_CHECK(r.is_valid() && d.log_area.mean <= 0.25 && d.log_area.max <= 2.3, "tube: certified, low distortion");
+  }
+  return smsp_finish();
+}
