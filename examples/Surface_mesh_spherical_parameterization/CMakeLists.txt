@@ -10,6 +10,8 @@ target_link_libraries(spherical_parameterize PRIVATE Surface_mesh_spherical_para
 
 create_single_source_cgal_program("parameterize_sphere.cpp")
 target_link_libraries(parameterize_sphere PRIVATE Surface_mesh_spherical_parameterization)
+create_single_source_cgal_program("optimize_sphere.cpp")
+target_link_libraries(optimize_sphere PRIVATE Surface_mesh_spherical_parameterization)
 
 # The PNG renderer of the manual's figures (libpng only here, never in the headers).
 find_package(PNG)

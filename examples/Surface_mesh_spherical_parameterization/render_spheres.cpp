@@ -174,7 +174,7 @@ int main(int argc, char** argv)
     ("help,h", "print this help")
     ("methods", po::value<std::string>(&methods_list)->default_value(methods_list),
      "comma-separated: tutte, cotangent, inverse-length, authalic (nullspace method with these weights), "
-     "stereographic, two-hemispheres (the baselines)")
+     "stereographic, two-hemispheres (the baselines), area, isometric (the Tutte map, then that distortion optimizer)")
     ("color", po::value<std::string>(&color_mode)->default_value("position"),
      "position (embeddings colored by original position) | area (log2 area ratio on the mesh) | angle (angle "
      "distortion on the mesh)")
@@ -217,14 +217,19 @@ int main(int argc, char** argv)
     auto np_method = name == "stereographic" ? SMSP::Method::STEREOGRAPHIC
                      : name == "two-hemispheres" ? SMSP::Method::TWO_HEMISPHERES : SMSP::Method::NULLSPACE;
     SMSP::Weight_type weights = SMSP::Weight_type::TUTTE;
-    bool known = np_method != SMSP::Method::NULLSPACE;
+    // "area" and "isometric": the Tutte map, then that distortion optimizer.
+    const bool area = name == "area", isometric = name == "isometric";
+    bool known = np_method != SMSP::Method::NULLSPACE || area || isometric;
     for(SMSP::Weight_type w : {SMSP::Weight_type::TUTTE, SMSP::Weight_type::COTANGENT, SMSP::Weight_type::INVERSE_LENGTH,
                                SMSP::Weight_type::AUTHALIC})
       if(name == SMSP::weight_type_name(w)) { weights = w; known = true; }
     if(!known) { std::cerr << "render_spheres: unknown method '" << name << "' (see --help)\n"; return 1; }
     auto spm = mesh.add_property_map<V, K::Point_3>("v:smsp_sphere", K::Point_3(0, 0, 1)).first;
+    const auto np = SMSP::weight_type(weights, SMSP::method(np_method)).maximum_running_time(max_seconds);
     const SMSP::Parameterization_result r =
-      SMSP::parameterize(mesh, spm, SMSP::weight_type(weights, SMSP::method(np_method)).maximum_running_time(max_seconds));
+      area ? SMSP::parameterize(mesh, spm, SMSP::distortion_optimizer(SMSP::Area_preserving_optimizer<>(), np))
+      : isometric ? SMSP::parameterize(mesh, spm, SMSP::distortion_optimizer(SMSP::Isometric_optimizer<>(), np))
+                  : SMSP::parameterize(mesh, spm, np);
     if(r.status != SMSP::OK && r.status != SMSP::ERROR_NOT_BIJECTIVE && r.status != SMSP::ERROR_NOT_CONVERGED)
     { std::cerr << "render_spheres: " << name << ": " << r.message << "\n"; return 1; }
     std::cout << name << ": " << r.message << "\n";

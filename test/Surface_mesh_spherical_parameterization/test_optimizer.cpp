@@ -169,13 +169,8 @@ int main()
   {
     Mesh tube = capped_tube(12, 120);
     auto spm = tube.add_property_map<V, Point_3>("v:s").first;
-    SMSP::Optimizer_options options;
-    options.max_iterations = std::getenv("TUBE_ITS") ? std::atoi(std::getenv("TUBE_ITS")) : 30;
-    SMSP::Area_preserving_optimizer<> opt(options);
-    if(std::getenv("CW")) opt.conformal_weight() = std::atof(std::getenv("CW"));
     const SMSP::Parameterization_result r = SMSP::parameterize(
-      tube, spm, SMSP::distortion_optimizer(opt, CGAL::parameters::maximum_running_time(20.)));
-    std::cout << "tube iterations " << r.optimization.level_iterations << " + " << r.optimization.iterations << ", " << r.optimization.seconds << " s\n";
+      tube, spm, SMSP::distortion_optimizer(SMSP::Area_preserving_optimizer<>(), CGAL::parameters::maximum_running_time(20.)));
     const SMSP::Distortion_measures& d = r.optimization.distortion;
     std::cout << "tube, " << num_vertices(tube) << " vertices: " << r.message << "; ln-area mean " << d.log_area.mean
               << " max " << d.log_area.max << std::endl;

@@ -58,7 +58,8 @@ public:
     : Base(options, linear_solver)
   {}
 
-  /// the weight c of the conformal term (default 0.1).
+  /// the weight c of the conformal term (default 0.03: a larger weight keeps long protrusions
+  /// from stretching along the sphere as far as their areas need).
   double& conformal_weight() { return m_energy.conformal; }
 
   /// lowers the distortion of the certified map in `spm`: builds a map coarse to fine on the

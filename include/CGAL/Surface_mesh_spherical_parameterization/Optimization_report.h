@@ -33,9 +33,9 @@ struct Optimizer_options
   /// collapse hierarchy moves its re-inserted vertices)
   double growth = 2;
   double max_seconds = std::numeric_limits<double>::infinity();  ///< time limit
-  /// called about every `progress_interval` seconds with the steps taken
-  /// (`Solver_progress::newton_iterations`) and the energy (`Solver_progress::residual`);
-  /// returning `false` stops the optimization with the best certified map so far
+  /// called about every `progress_interval` seconds with the time spent
+  /// (`Solver_progress::seconds`); returning `false` stops the optimization with the best
+  /// certified map so far
   Progress_callback progress;
   double progress_interval = 1.0;  ///< seconds between two calls of `progress`
 };
@@ -54,8 +54,8 @@ struct Optimization_report
   std::size_t iterations = 0;        ///< Newton steps accepted on the input mesh
   std::size_t level_iterations = 0;  ///< Newton steps accepted on the coarser levels of the build
   std::size_t levels = 0;            ///< levels optimized by Newton in the build, the input mesh included
-  /// the energy of the start (infinite if none was given), and of the result
-  double start_energy = std::numeric_limits<double>::infinity(), energy = std::numeric_limits<double>::infinity();
+  double start_energy = std::numeric_limits<double>::infinity();  ///< the energy of the start (infinite if none was given)
+  double energy = std::numeric_limits<double>::infinity();        ///< the energy of the result
   bool kept_start = false;  ///< the result descends from the given start rather than from the build
   bool cancelled = false;   ///< the time limit or the progress callback stopped the optimization
   double seconds = 0;       ///< time spent

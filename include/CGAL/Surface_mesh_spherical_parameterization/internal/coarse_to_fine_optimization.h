@@ -40,8 +40,8 @@ inline std::vector<double> level_face_areas(const Spherical_system& s, const std
 
 // Builds a map of the mesh (`rings`, the input positions `mesh`) coarse to fine on its collapse
 // hierarchy, lowering `level_energy` on every level that has grown by `growth` and `energy` on
-// the input mesh (the levels are area-balanced whatever the final energy: the symmetric
-// Dirichlet energy of the levels' stand-in triangles lost the horse's legs at 26k vertices):
+// the input mesh (the levels are area-balanced whatever the final energy: on the levels'
+// stand-in triangles, the symmetric Dirichlet energy lets protrusions collapse between levels):
 // the map of each level is optimized while the level is coarse, so that long protrusions are
 // never squeezed (the nullspace map of a tube shrinks exponentially with its length). A level
 // whose coarse triangles have no area in 3D (points of the input on a line) is not optimized.

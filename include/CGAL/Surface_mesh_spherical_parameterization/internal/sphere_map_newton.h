@@ -53,7 +53,7 @@ struct Symmetric_dirichlet_terms
 // degenerate into slivers while their areas are kept.
 struct Area_terms
 {
-  double conformal = 0.1;
+  double conformal = 0.03;
 
   Energy_terms operator()(double t, double d) const
   {

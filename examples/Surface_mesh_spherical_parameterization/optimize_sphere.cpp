@@ -1,0 +1,35 @@
+// Maps a closed genus-0 mesh onto the unit sphere, then lowers its area distortion while the map
+// stays certified, and prints the distortion before and after.
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/surface_mesh_spherical_parameterization.h>
+
+#include <iostream>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+namespace SMSP = CGAL::Surface_mesh_spherical_parameterization;
+
+int main(int argc, char** argv)
+{
+  const std::string file = argc > 1 ? argv[1] : "data/spot.off";
+  Mesh mesh;
+  const SMSP::Validation_report input = SMSP::IO::read_triangle_mesh(file, mesh);
+  if(!input.is_valid())
+  {
+    std::cerr << file << ": " << input.message << std::endl;
+    return EXIT_FAILURE;
+  }
+  auto sphere = mesh.add_property_map<Mesh::Vertex_index, K::Point_3>("v:smsp_sphere").first;
+  // The nullspace map (Tutte weights), then the area-preserving optimizer on it
+  // (SMSP::Isometric_optimizer<>() balances angles and areas instead).
+  const SMSP::Parameterization_result result =
+    SMSP::parameterize(mesh, sphere, SMSP::distortion_optimizer(SMSP::Area_preserving_optimizer<>()));
+  const SMSP::Optimization_report& o = result.optimization;
+  std::cout << file << ": " << result.message << std::endl
+            << "  ln-area mean " << o.start_distortion.log_area.mean << " -> " << o.distortion.log_area.mean
+            << ", max " << o.start_distortion.log_area.max << " -> " << o.distortion.log_area.max << std::endl
+            << "  quasi-conformal mean " << o.start_distortion.quasi_conformal.mean << " -> "
+            << o.distortion.quasi_conformal.mean << ", in " << o.seconds << " s" << std::endl;
+  return result.is_valid() ? EXIT_SUCCESS : EXIT_FAILURE;
+}
