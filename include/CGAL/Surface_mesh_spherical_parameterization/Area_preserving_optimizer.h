@@ -29,6 +29,10 @@ namespace Surface_mesh_spherical_parameterization {
 /// step solved by `SparseLinearAlgebraTraits_d`), with a line search that accepts only steps
 /// keeping every face positive (exact orientation test).
 ///
+/// `optimize()` and `build()` are those of the concept: the map is built coarse to fine on the
+/// collapse hierarchy (every level optimized, so that protrusions are never squeezed), and
+/// `optimize()` continues from the start instead where the start has the lower energy.
+///
 /// \tparam SparseLinearAlgebraTraits_d a model of `SparseLinearAlgebraWithFactorTraits_d` for
 ///         symmetric positive definite systems; `%Default` is
 ///         `Eigen_pattern_reusing_solver_traits<Block_LDLT>`
@@ -37,10 +41,10 @@ namespace Surface_mesh_spherical_parameterization {
 template <typename SparseLinearAlgebraTraits_d = CGAL::Default>
 class Area_preserving_optimizer
 #ifndef DOXYGEN_RUNNING
-  : public internal::Sphere_map_optimizer_base<SparseLinearAlgebraTraits_d>
+  : public internal::Sphere_map_optimizer_base<SparseLinearAlgebraTraits_d, internal::Area_terms>
 #endif
 {
-  typedef internal::Sphere_map_optimizer_base<SparseLinearAlgebraTraits_d> Base;
+  typedef internal::Sphere_map_optimizer_base<SparseLinearAlgebraTraits_d, internal::Area_terms> Base;
 
 public:
 #ifndef DOXYGEN_RUNNING
@@ -50,6 +54,12 @@ public:
   typedef SparseLinearAlgebraTraits_d Linear_solver;
   /// the limits, to read or change.
   Optimizer_options& options();
+  /// see `SphericalMapOptimizer::optimize()`.
+  template <typename TriangleMesh, typename VertexIndexMap, typename VertexPointMap, typename VertexSphereMap>
+  Optimization_report optimize(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm, VertexSphereMap spm);
+  /// see `SphericalMapOptimizer::build()`.
+  template <typename TriangleMesh, typename VertexIndexMap, typename VertexPointMap, typename VertexSphereMap>
+  Optimization_report build(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm, VertexSphereMap spm);
 #endif
 
   /// creates an optimizer with the given limits and linear solver.
@@ -60,38 +70,7 @@ public:
 
   /// the weight c of the conformal term (default 0.03: a larger weight keeps long protrusions
   /// from stretching along the sphere as far as their areas need).
-  double& conformal_weight() { return m_energy.conformal; }
-
-  /// lowers the distortion of the certified map in `spm`: builds a map coarse to fine on the
-  /// collapse hierarchy of `tm`, optimizing every level, and keeps it if its energy is lower than
-  /// that of the start; otherwise Newton steps continue from the start. Every accepted step keeps
-  /// every face positive (exact test), and the result is certified before it is written: the map
-  /// is never more distorted, in this energy, than the start. If the start is not certified,
-  /// returns `ERROR_NOT_BIJECTIVE` and leaves `spm` untouched; if the time limit or the progress
-  /// callback stops it, `spm` holds the best certified map so far.
-  ///
-  /// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`, a closed genus-0
-  ///         triangle mesh with faces of positive area (see `validate_triangle_mesh()`)
-  /// \tparam VertexIndexMap a model of `ReadablePropertyMap` from vertices to indices 0..n-1
-  /// \tparam VertexPointMap a model of `ReadablePropertyMap` from vertices to the mesh points
-  /// \tparam VertexSphereMap a model of `ReadWritePropertyMap` from vertices to `Point_3`
-  template <typename TriangleMesh, typename VertexIndexMap, typename VertexPointMap, typename VertexSphereMap>
-  Optimization_report optimize(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm, VertexSphereMap spm)
-  {
-    return this->run(m_energy, true, tm, vim, vpm, spm);
-  }
-
-  /// builds a map from scratch, coarse to fine as `optimize()` does, for meshes whose nullspace
-  /// map cannot be represented in double precision (long protrusions) or was not certified;
-  /// returns `ERROR_NOT_CONVERGED` (`spm` untouched) if stopped before the input mesh.
-  template <typename TriangleMesh, typename VertexIndexMap, typename VertexPointMap, typename VertexSphereMap>
-  Optimization_report build(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm, VertexSphereMap spm)
-  {
-    return this->run(m_energy, false, tm, vim, vpm, spm);
-  }
-
-private:
-  internal::Area_terms m_energy;
+  double& conformal_weight() { return this->m_energy.conformal; }
 };
 
 } // namespace Surface_mesh_spherical_parameterization

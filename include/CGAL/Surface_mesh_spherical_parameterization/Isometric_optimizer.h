@@ -23,9 +23,13 @@ namespace Surface_mesh_spherical_parameterization {
 /// |J|^2 + |J^-1|^2 of the affine map J from the mesh triangle (the mesh scaled to the area of
 /// the unit sphere) to its chord triangle: it balances angle and area distortion and is
 /// infinite at zero area; plus a barrier that keeps each face within a hemisphere. It is
-/// minimized as by `Area_preserving_optimizer`: projected Newton steps in the tangent planes,
-/// a line search that accepts only steps keeping every face positive (exact orientation test),
-/// coarse to fine.
+/// minimized as by `Area_preserving_optimizer` (whose energy the coarser levels of the build
+/// use): projected Newton steps in the tangent planes, with a line search that accepts only
+/// steps keeping every face positive (exact orientation test).
+///
+/// `optimize()` and `build()` are those of the concept: the map is built coarse to fine on the
+/// collapse hierarchy (every level optimized, so that protrusions are never squeezed), and
+/// `optimize()` continues from the start instead where the start has the lower energy.
 ///
 /// \tparam SparseLinearAlgebraTraits_d a model of `SparseLinearAlgebraWithFactorTraits_d` for
 ///         symmetric positive definite systems; `%Default` is
@@ -35,10 +39,10 @@ namespace Surface_mesh_spherical_parameterization {
 template <typename SparseLinearAlgebraTraits_d = CGAL::Default>
 class Isometric_optimizer
 #ifndef DOXYGEN_RUNNING
-  : public internal::Sphere_map_optimizer_base<SparseLinearAlgebraTraits_d>
+  : public internal::Sphere_map_optimizer_base<SparseLinearAlgebraTraits_d, internal::Symmetric_dirichlet_terms>
 #endif
 {
-  typedef internal::Sphere_map_optimizer_base<SparseLinearAlgebraTraits_d> Base;
+  typedef internal::Sphere_map_optimizer_base<SparseLinearAlgebraTraits_d, internal::Symmetric_dirichlet_terms> Base;
 
 public:
 #ifndef DOXYGEN_RUNNING
@@ -48,6 +52,12 @@ public:
   typedef SparseLinearAlgebraTraits_d Linear_solver;
   /// the limits, to read or change.
   Optimizer_options& options();
+  /// see `SphericalMapOptimizer::optimize()`.
+  template <typename TriangleMesh, typename VertexIndexMap, typename VertexPointMap, typename VertexSphereMap>
+  Optimization_report optimize(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm, VertexSphereMap spm);
+  /// see `SphericalMapOptimizer::build()`.
+  template <typename TriangleMesh, typename VertexIndexMap, typename VertexPointMap, typename VertexSphereMap>
+  Optimization_report build(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm, VertexSphereMap spm);
 #endif
 
   /// creates an optimizer with the given limits and linear solver.
@@ -55,34 +65,6 @@ public:
                                const Linear_solver& linear_solver = Linear_solver())
     : Base(options, linear_solver)
   {}
-
-  /// lowers the distortion of the certified map in `spm`: builds a map coarse to fine on the
-  /// collapse hierarchy of `tm`, optimizing every level, and keeps it if its energy is lower than
-  /// that of the start; otherwise Newton steps continue from the start. Every accepted step keeps
-  /// every face positive (exact test), and the result is certified before it is written: the map
-  /// is never more distorted, in this energy, than the start. If the start is not certified,
-  /// returns `ERROR_NOT_BIJECTIVE` and leaves `spm` untouched; if the time limit or the progress
-  /// callback stops it, `spm` holds the best certified map so far.
-  ///
-  /// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`, a closed genus-0
-  ///         triangle mesh with faces of positive area (see `validate_triangle_mesh()`)
-  /// \tparam VertexIndexMap a model of `ReadablePropertyMap` from vertices to indices 0..n-1
-  /// \tparam VertexPointMap a model of `ReadablePropertyMap` from vertices to the mesh points
-  /// \tparam VertexSphereMap a model of `ReadWritePropertyMap` from vertices to `Point_3`
-  template <typename TriangleMesh, typename VertexIndexMap, typename VertexPointMap, typename VertexSphereMap>
-  Optimization_report optimize(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm, VertexSphereMap spm)
-  {
-    return this->run(internal::Symmetric_dirichlet_terms(), true, tm, vim, vpm, spm);
-  }
-
-  /// builds a map from scratch, coarse to fine as `optimize()` does, for meshes whose nullspace
-  /// map cannot be represented in double precision (long protrusions) or was not certified;
-  /// returns `ERROR_NOT_CONVERGED` (`spm` untouched) if stopped before the input mesh.
-  template <typename TriangleMesh, typename VertexIndexMap, typename VertexPointMap, typename VertexSphereMap>
-  Optimization_report build(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm, VertexSphereMap spm)
-  {
-    return this->run(internal::Symmetric_dirichlet_terms(), false, tm, vim, vpm, spm);
-  }
 };
 
 } // namespace Surface_mesh_spherical_parameterization

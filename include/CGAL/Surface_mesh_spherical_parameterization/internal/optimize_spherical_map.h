@@ -131,31 +131,37 @@ Optimization_report optimize_spherical_map(const TriangleMesh& tm, VertexIndexMa
   return finish(OK);
 }
 
-// The members the optimizer models share: limits, linear solver, optimize() and build().
-template <typename SparseLinearAlgebraTraits_d>
+// The members the optimizer models share: limits, linear solver, energy, optimize() and build()
+// (documented by the concept SphericalMapOptimizer).
+template <typename SparseLinearAlgebraTraits_d, typename Energy>
 class Sphere_map_optimizer_base
 {
 public:
   typedef typename CGAL::Default::Get<SparseLinearAlgebraTraits_d,
                                       Eigen_pattern_reusing_solver_traits<Block_LDLT> >::type Linear_solver;
 
-  explicit Sphere_map_optimizer_base(const Optimizer_options& options, const Linear_solver& linear_solver)
+  Sphere_map_optimizer_base(const Optimizer_options& options, const Linear_solver& linear_solver)
     : m_options(options), m_linear_solver(linear_solver)
   {}
 
   Optimizer_options& options() { return m_options; }
 
-protected:
-  template <typename Energy, typename TriangleMesh, typename VertexIndexMap, typename VertexPointMap,
-            typename VertexSphereMap>
-  Optimization_report run(const Energy& energy, bool use_start, const TriangleMesh& tm, VertexIndexMap vim,
-                          VertexPointMap vpm, VertexSphereMap spm)
+  template <typename TriangleMesh, typename VertexIndexMap, typename VertexPointMap, typename VertexSphereMap>
+  Optimization_report optimize(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm, VertexSphereMap spm)
   {
-    return optimize_spherical_map(tm, vim, vpm, spm, use_start, energy, m_options, m_linear_solver);
+    return optimize_spherical_map(tm, vim, vpm, spm, true, m_energy, m_options, m_linear_solver);
   }
 
+  template <typename TriangleMesh, typename VertexIndexMap, typename VertexPointMap, typename VertexSphereMap>
+  Optimization_report build(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm, VertexSphereMap spm)
+  {
+    return optimize_spherical_map(tm, vim, vpm, spm, false, m_energy, m_options, m_linear_solver);
+  }
+
+protected:
   Optimizer_options m_options;
   Linear_solver m_linear_solver;
+  Energy m_energy;
 };
 
 } // namespace internal
