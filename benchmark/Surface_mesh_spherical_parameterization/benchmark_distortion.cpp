@@ -113,14 +113,15 @@ int main(int argc, char** argv)
                             {"authalic", SMSP::Method::NULLSPACE, SMSP::Weight_type::AUTHALIC},
                             {"stereographic", SMSP::Method::STEREOGRAPHIC, SMSP::Weight_type::TUTTE},
                             {"two-hemispheres", SMSP::Method::TWO_HEMISPHERES, SMSP::Weight_type::TUTTE}};
-  std::cout << "| mesh | V | method | angle mean / max (deg) | area mean / max | length mean / max | inverted | "
-               "certificate | time (s) |\n|---|---:|---|---|---|---|---:|---|---:|" << std::endl;
+  std::cout << "| mesh | V | method | angle mean / max (deg) | area mean / max | length mean / max | ln-area mean / max | "
+               "QC mean / max | inverted | certificate | time (s) |\n|---|---:|---|---|---|---|---|---|---:|---|---:|"
+            << std::endl;
   for(const std::string& file : files)
   {
     Mesh mesh;
     const SMSP::Validation_report v = SMSP::IO::read_triangle_mesh(file, mesh);
     const std::string name = std::filesystem::path(file).filename().string();
-    if(!v.is_valid()) { std::cout << "| " << name << " | | | invalid input: " << v.message << " | | | | | |" << std::endl; continue; }
+    if(!v.is_valid()) { std::cout << "| " << name << " | | | invalid input: " << v.message << " | | | | | | | |" << std::endl; continue; }
     for(const Method& m : methods)
     {
       auto spm = mesh.add_property_map<Mesh::Vertex_index, K::Point_3>("v:smsp_sphere", K::Point_3(0, 0, 1)).first;
@@ -135,10 +136,11 @@ int main(int argc, char** argv)
         const SMSP::Distortion_measures d = SMSP::measure_distortion(mesh, spm);
         std::cout << fixed(d.angle.mean, 1) << " / " << fixed(d.angle.max, 1) << " | " << fixed(d.area.mean, 1) << " / "
                   << fixed(d.area.max, 0) << " | " << fixed(d.length.mean, 2) << " / " << fixed(d.length.max, 1) << " | "
-                  << r.certificate.negative << " | ";
+                  << fixed(d.log_area.mean, 2) << " / " << fixed(d.log_area.max, 1) << " | " << fixed(d.quasi_conformal.mean, 2)
+                  << " / " << fixed(d.quasi_conformal.max, 1) << " | " << r.certificate.negative << " | ";
       }
       else
-        std::cout << " | | | | ";
+        std::cout << " | | | | | | ";
       std::cout << verdict(r, max_seconds) << " | " << fixed(seconds, 2) << " |" << std::endl;
       mesh.remove_property_map(spm);
     }

@@ -131,7 +131,8 @@ int single(const std::string& file, const std::string& weights, const std::strin
               {"total", total}, {"peak_mb", usage.ru_maxrss / 1024.}, {"sweeps", r.solver.sweeps},
               {"newton", r.solver.newton_iterations}, {"residual", r.solver.residual}, {"levels", levels.str()},
               {"verdict", r.is_valid() ? "certified" : (r.certificate.is_bijective ? "bijective, not converged" : r.certificate.verdict())},
-              {"angle", d.angle.mean}, {"area", d.area.mean}, {"length", d.length.mean}});
+              {"angle", d.angle.mean}, {"area", d.area.mean}, {"length", d.length.mean},
+              {"log_area_mean", d.log_area.mean}, {"log_area_max", d.log_area.max}, {"qc", d.quasi_conformal.mean}});
   if(r.status == SMSP::ERROR_NOT_CONVERGED) row["diagnosis"] = SMSP::diagnose_residual(mesh, spm, wm).summary();
   std::cout << row.dump() << std::endl;
   return 0;
@@ -183,7 +184,8 @@ void print_row(const json& r)
             << (r.contains("newton") ? std::to_string(r["newton"].get<long>()) : "-") << " | "
             << (r.contains("levels") ? r["levels"].get<std::string>() : "-") << " | " << res.str() << " | "
             << r["verdict"].get<std::string>() << " | " << num("angle", 1) << " | " << num("area", 2) << " | "
-            << num("length", 2) << " |" << std::endl;
+            << num("length", 2) << " | " << num("log_area_mean", 2) << " / " << num("log_area_max", 1) << " | "
+            << num("qc", 2) << " |" << std::endl;
 }
 
 } // namespace
@@ -259,8 +261,9 @@ int main(int argc, char** argv)
   const std::vector<std::string> weights = split(weights_list), backends = split(backends_list);
   std::cout << "Per level: vertices:inverse iterations/Newton steps/relaxation sweeps/unguarded finishes kept, coarse to fine.\n\n"
                "| mesh | V | weights | solver / backend | read s | validate s | weights s | initial s | solve s | certify s | total s | peak MB | "
-               "bytes/vertex | sweeps | Newton | per level | residual | verdict | angle dist. deg | area dist. | length dist. |\n"
-               "|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---|---:|---:|---:|" << std::endl;
+               "bytes/vertex | sweeps | Newton | per level | residual | verdict | angle dist. deg | area dist. | length dist. | "
+               "ln-area mean / max | QC mean |\n"
+               "|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---|---:|---:|---:|---|---:|" << std::endl;
   std::vector<std::string> diagnoses;  // of the runs that did not converge, printed after the table
   for(const std::string& f : files)
     for(const std::string& w : weights)

@@ -106,6 +106,10 @@ add_test(NAME benchmark_distortion_smoke COMMAND benchmark_distortion --max-seco
 set_tests_properties(benchmark_distortion_smoke PROPERTIES
                      PASS_REGULAR_EXPRESSION "dragknob.off \\| 161 \\| two-hemispheres \\| [0-9.]+ / [0-9.]+ \\|.* \\| 0 \\| bijective")
 
+add_test(NAME benchmark_optimize_smoke COMMAND benchmark_optimize --modes area,isometric ${data}/dragknob.off)
+set_tests_properties(benchmark_optimize_smoke PROPERTIES
+                     PASS_REGULAR_EXPRESSION "dragknob.off \\| 161 \\|.*\\| isometric \\|.*\\| certified \\|")
+
 # The manual builds with zero doxygen warnings.
 find_package(Doxygen QUIET)
 if(DOXYGEN_FOUND)
