@@ -23,7 +23,6 @@ struct Coarse_to_fine_counts
   std::size_t levels = 0;            // levels optimized, the input mesh included
   std::size_t level_iterations = 0;  // Newton steps on the levels below the input mesh
   std::size_t iterations = 0;        // Newton steps on the input mesh
-  std::size_t failed_insertions = 0;
   bool solver_failed = false;
 };
 
@@ -85,7 +84,7 @@ bool optimize_coarse_to_fine(std::vector<Collapse_hierarchy::Ring> rings, const 
     std::pair<std::size_t, std::size_t> records(0, 0);
     if(k < rounds)
     {
-      counts.failed_insertions += undo_round(hierarchy, k, x);
+      undo_round(hierarchy, k, x);  // a vertex left with faces not positive is moved below; the result is certified
       records = hierarchy.round_records(k);
     }
     for(std::size_t rec = records.second; rec-- > records.first;)
