@@ -1,14 +1,17 @@
 // The distortion optimizers: lower energy, certified maps, the start refused when it is not
-// certified, the limits, invariance under scaling and mirroring, the icosphere kept in place,
-// and a tube too long for the nullspace map.
+// certified, the limits, invariance under scaling and mirroring, the icosphere, and a tube and
+// a body with four limbs too long for the nullspace map.
 #include "test_support.h"
 
 #include <CGAL/Surface_mesh_spherical_parameterization/IO/read_triangle_mesh.h>
 #include <CGAL/surface_mesh_spherical_parameterization.h>
 
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/boost/graph/generators.h>
 #include <CGAL/subdivision_method_3.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -42,6 +45,75 @@ static Mesh capped_tube(int around, int rings)
     m.add_face(bottom, at(0, k + 1), at(0, k));
     m.add_face(top, at(rings - 1, k), at(rings - 1, k + 1));
   }
+  return m;
+}
+
+// A round body with four limbs: the icosahedron subdivided once, and at four of its vertices far
+// apart, the star of the vertex replaced by a tube of `length` perimeters of its ring, one ring
+// edge between rings, capped by the vertex itself.
+static Mesh four_limbs(int length)
+{
+  Mesh body;
+  CGAL::make_icosahedron(body, Point_3(0, 0, 0), 1.);
+  CGAL::Subdivision_method_3::Loop_subdivision(body, CGAL::parameters::number_of_iterations(1));
+  std::vector<V> tips(1, *vertices(body).begin());
+  while(tips.size() < 4)  // farthest from those chosen
+  {
+    V best = tips[0];
+    double best_distance = 0;
+    for(V v : vertices(body))
+    {
+      double d = HUGE_VAL;
+      for(V t : tips) d = (std::min)(d, CGAL::squared_distance(body.point(v), body.point(t)));
+      if(d > best_distance) { best_distance = d; best = v; }
+    }
+    tips.push_back(best);
+  }
+  std::vector<Point_3> points(body.points().begin(), body.points().end());
+  std::vector<std::array<std::size_t, 3>> faces;
+  for(Mesh::Face_index f : body.faces())
+  {
+    std::array<std::size_t, 3> c;
+    int k = 0;
+    bool star = false;
+    for(V v : vertices_around_face(halfedge(f, body), body))
+    {
+      c[k++] = v.idx();
+      star = star || std::find(tips.begin(), tips.end(), v) != tips.end();
+    }
+    if(!star) faces.push_back(c);
+  }
+  for(V tip : tips)
+  {
+    std::vector<std::size_t> below;  // the ring, counterclockwise seen from outside
+    for(V v : vertices_around_target(halfedge(tip, body), body)) below.push_back(v.idx());
+    std::reverse(below.begin(), below.end());
+    const std::size_t m = below.size();
+    double edge = 0;
+    for(std::size_t j = 0; j < m; ++j) edge += std::sqrt(CGAL::squared_distance(points[below[j]], points[below[(j + 1) % m]]));
+    edge /= double(m);
+    const K::Vector_3 n = (body.point(tip) - CGAL::ORIGIN) / std::sqrt(CGAL::squared_distance(body.point(tip), Point_3(CGAL::ORIGIN)));
+    const std::vector<std::size_t> base = below;
+    for(std::size_t r = 1; r <= m * std::size_t(length); ++r)
+    {
+      std::vector<std::size_t> ring(m);
+      for(std::size_t j = 0; j < m; ++j)
+      {
+        ring[j] = points.size();
+        points.push_back(points[base[j]] + double(r) * edge * n);
+      }
+      for(std::size_t j = 0; j < m; ++j)
+      {
+        faces.push_back({below[j], below[(j + 1) % m], ring[(j + 1) % m]});
+        faces.push_back({below[j], ring[(j + 1) % m], ring[j]});
+      }
+      below = ring;
+    }
+    points[tip.idx()] = points[below[0]] + (points[below[m / 2]] - points[below[0]]) / 2 + edge * n;
+    for(std::size_t j = 0; j < m; ++j) faces.push_back({tip.idx(), below[j], below[(j + 1) % m]});
+  }
+  Mesh m;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, faces, m);
   return m;
 }
 
@@ -175,6 +247,21 @@ int main()
     std::cout << "tube, " << num_vertices(tube) << " vertices: " << r.message << "; ln-area mean " << d.log_area.mean
               << " max " << d.log_area.max << std::endl;
     SMSP_CHECK(r.is_valid() && d.log_area.mean <= 0.25 && d.log_area.max <= 2.3, "tube: certified, low distortion");
+  }
+  // A body with four limbs, each 10 perimeters long.
+  {
+    Mesh body = four_limbs(10);
+    SMSP_CHECK(SMSP::validate_triangle_mesh(body).is_valid(), "four limbs: a closed genus-0 mesh");
+    auto spm = body.add_property_map<V, Point_3>("v:s").first;
+    const SMSP::Parameterization_result r = SMSP::parameterize(
+      body, spm, SMSP::distortion_optimizer(SMSP::Area_preserving_optimizer<>(), CGAL::parameters::maximum_running_time(20.)));
+    const SMSP::Distortion_measures& d = r.optimization.distortion;
+    std::cout << "four limbs, " << num_vertices(body) << " vertices: " << r.message << "; ln-area mean "
+              << d.log_area.mean << " max " << d.log_area.max << std::endl;
+    // Certified, and far below the nullspace map's energy; the bounds the tube meets are not met
+    // here (ln-area mean 1.15, max 3.24: see the manual, section Maps of Low Distortion).
+    SMSP_CHECK(r.is_valid() && r.optimization.energy < 1e-10 * r.optimization.start_energy,
+               "four limbs: certified, energy " << r.optimization.start_energy << " -> " << r.optimization.energy);
   }
   return smsp_finish();
 }
