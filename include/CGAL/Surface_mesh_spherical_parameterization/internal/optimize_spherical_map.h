@@ -73,7 +73,7 @@ Optimization_report optimize_spherical_map(const TriangleMesh& tm, VertexIndexMa
   limits.progress_interval = options.progress_interval;
   Stop_condition stop_condition(limits);
   stop_condition.start();
-  Solver_report progress;  // what the callback sees: steps so far and the energy
+  Solver_report progress;  // the stop condition's record: cancelled or not
   auto stop = [&] { return stop_condition(progress, report.energy); };
 
   Coarse_to_fine_counts counts;
