@@ -11,6 +11,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/surface_mesh_spherical_parameterization.h>
+#include "../../examples/Surface_mesh_spherical_parameterization/keep_freed_memory.h"
 
 #include <boost/program_options.hpp>
 
@@ -97,7 +98,7 @@ void run(const std::string& file, const std::vector<std::string>& modes, double 
 
 int main(int argc, char** argv)
 {
-  SMSP::keep_freed_memory();
+  keep_freed_memory();
   std::string modes_list = "area,isometric", shared = "../shared/meshes";
   double max_seconds = 300;
   std::vector<std::string> files;

@@ -4,19 +4,22 @@
 //
 //   benchmark_sphere [--weights tutte,inverse-length,...] [--solver multilevel|relaxation-newton]
 //                    [--backend block-ldlt,ldlt,lu,cholmod,umfpack] [--inverse-iterations K] [--max-seconds S]
-//                    [--loop N] [MESH ...]
+//                    [--loop N] [--profile] [MESH ...]
 //
 // --backend compares the sparse linear solvers of the Newton steps (CHOLMOD and UMFPACK only
 // if CMake found SuiteSparse: SMSP_HAS_SUITESPARSE).
 // Without meshes: the 12 development meshes of ../shared/meshes if present, else the bundled
 // ones. --loop N adds N Loop subdivisions of the first mesh (a scaling series) and prints the
-// growth exponent of the total time.
+// growth exponent of the total time. --profile prints, after the table, where the work of each
+// run went: per level, factorizations, back-solves, sweeps, Newton steps, seconds, and the
+// residual after each Newton step.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/surface_mesh_spherical_parameterization.h>
+#include "../../examples/Surface_mesh_spherical_parameterization/keep_freed_memory.h"
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
@@ -134,6 +137,11 @@ int single(const std::string& file, const std::string& weights, const std::strin
               {"angle", d.angle.mean}, {"area", d.area.mean}, {"length", d.length.mean},
               {"log_area_mean", d.log_area.mean}, {"log_area_max", d.log_area.max}, {"qc", d.quasi_conformal.mean}});
   if(r.status == SMSP::ERROR_NOT_CONVERGED) row["diagnosis"] = SMSP::diagnose_residual(mesh, spm, wm).summary();
+  row["profile"] = json::array();
+  for(const SMSP::Level_report& l : r.solver.levels)
+    row["profile"].push_back({{"vertices", l.vertices}, {"factorizations", l.factorizations}, {"back_solves", l.back_solves},
+                              {"sweeps", l.sweeps}, {"inverse", l.inverse_iterations}, {"newton", l.newton_iterations},
+                              {"seconds", l.seconds}, {"residual", l.residual}, {"steps", l.step_residuals}});
   std::cout << row.dump() << std::endl;
   return 0;
 }
@@ -160,6 +168,35 @@ std::string base_name(const std::string& path)
 {
   const std::size_t slash = path.find_last_of('/');
   return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+// Where the work of a run went, level by level, and the residual after each Newton step.
+void print_profile(const json& r)
+{
+  if(!r.contains("profile")) return;
+  std::cout << "\nProfile of " << base_name(r["mesh"]) << ", " << r["weights"].get<std::string>() << ", "
+            << r["backend"].get<std::string>() << " (levels coarse to fine):\n\n"
+               "| level vertices | factorizations | back-solves | sweeps | inverse | Newton | seconds | residual | residual after each Newton step |\n"
+               "|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+  double coarse_seconds = 0, input_seconds = 0;
+  long factorizations = 0, back_solves = 0;
+  const json& levels = r["profile"];
+  for(std::size_t k = 0; k < levels.size(); ++k)
+  {
+    const json& l = levels[k];
+    std::ostringstream steps;
+    steps << std::setprecision(2);
+    for(const json& x : l["steps"]) steps << (steps.tellp() > 0 ? " " : "") << x.get<double>();
+    std::cout << "| " << l["vertices"] << " | " << l["factorizations"] << " | " << l["back_solves"] << " | " << l["sweeps"]
+              << " | " << l["inverse"] << " | " << l["newton"] << " | " << std::fixed << std::setprecision(3)
+              << l["seconds"].get<double>() << std::defaultfloat << " | " << std::setprecision(3)
+              << (l["residual"].is_number() ? l["residual"].get<double>() : -1.) << " | " << steps.str() << " |\n";
+    (k + 1 == levels.size() ? input_seconds : coarse_seconds) += l["seconds"].get<double>();
+    factorizations += l["factorizations"].get<long>();
+    back_solves += l["back_solves"].get<long>();
+  }
+  std::cout << "\nTotal: " << factorizations << " factorizations, " << back_solves << " back-solves; the coarser levels "
+            << std::setprecision(3) << coarse_seconds << " s, the input level " << input_seconds << " s." << std::endl;
 }
 
 void print_row(const json& r)
@@ -192,11 +229,12 @@ void print_row(const json& r)
 
 int main(int argc, char** argv)
 {
-  SMSP::keep_freed_memory();  // as the tool does
+  keep_freed_memory();  // as the tool does
   std::string weights_list = "tutte,inverse-length,authalic,cotangent", single_file, solver = "multilevel",
               backends_list = "block-ldlt";
   double max_seconds = 600;
   int loops = 0;
+  bool profile = false;
   std::size_t inverse_iterations = 0;
   std::vector<std::string> files;
   po::options_description options("benchmark_sphere [options] [MESH ...]");
@@ -213,6 +251,8 @@ int main(int argc, char** argv)
      "Laplacian inverse iterations per level of the multilevel solver (default 0)")
     ("loop", po::value<int>(&loops), "Loop subdivisions of the first mesh for a scaling series")
     ("single", po::value<std::string>(&single_file), "run one mesh in this process (used internally)")
+    ("profile", po::bool_switch(&profile), "after the table, per run and per level: factorizations, back-solves, "
+     "sweeps, Newton steps, seconds, the residual after each Newton step")
     ("files", po::value<std::vector<std::string>>(&files), "meshes");
   po::positional_options_description positional;
   positional.add("files", -1);
@@ -265,12 +305,14 @@ int main(int argc, char** argv)
                "ln-area mean / max | QC mean |\n"
                "|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---|---:|---:|---:|---|---:|" << std::endl;
   std::vector<std::string> diagnoses;  // of the runs that did not converge, printed after the table
+  std::vector<json> runs;              // with --profile, printed after the table
   for(const std::string& f : files)
     for(const std::string& w : weights)
       for(const std::string& b : backends)
       {
         const json r = run_child(argv[0], f, w, solver, b, inverse_iterations, max_seconds);
         print_row(r);
+        if(profile) runs.push_back(r);
         if(r.contains("diagnosis"))
           diagnoses.push_back(r["mesh"].get<std::string>() + ", " + w + ", " + b + ": " + r["diagnosis"].get<std::string>());
         if(loops > 0 && w == weights.front() && b == backends.front() && r.contains("vertices")
@@ -280,6 +322,7 @@ int main(int argc, char** argv)
           series_certified = series_certified && r["verdict"] == "certified";
         }
       }
+  for(const json& r : runs) print_profile(r);
   if(!diagnoses.empty())
   {
     std::cout << "\nWhere the runs that did not converge stopped (the residual's region on the input mesh, the map's shortest edges):\n";

@@ -14,6 +14,8 @@
 #include <CGAL/Surface_mesh_spherical_parameterization/Block_LDLT.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Eigen_pattern_reusing_solver_traits.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Error_code.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/IO/Mesh_file_header.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/IO/read_mesh_file_header.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/IO/read_triangle_mesh.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Isometric_optimizer.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Multilevel_solver.h>
@@ -23,12 +25,12 @@
 #include <CGAL/Surface_mesh_spherical_parameterization/Stereographic_initializer.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Two_hemispheres_initializer.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/distortion.h>
-#include <CGAL/Surface_mesh_spherical_parameterization/keep_freed_memory.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/named_parameters.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/parameterize.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/residual_diagnosis.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/validate.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/verify.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/version.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/weights.h>
 
 #endif // CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_H

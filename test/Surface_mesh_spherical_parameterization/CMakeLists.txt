@@ -15,12 +15,14 @@ if(SMSP_BUILD_FUZZERS)
     target_compile_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -g)
     target_link_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined)
   endforeach()
+  add_executable(make_read_seeds fuzz/make_read_seeds.cpp)
+  target_link_libraries(make_read_seeds PRIVATE CGAL::CGAL)
 endif()
 if(NOT BUILD_TESTING)
   return()
 endif()
 
-foreach(t test_validation test_weights test_certificate test_solver test_hard_inputs test_baselines test_optimizer)
+foreach(t test_validation test_weights test_certificate test_solver test_hard_inputs test_baselines test_optimizer test_file_limits)
   create_single_source_cgal_program("${t}.cpp")
   target_link_libraries(${t} PRIVATE Surface_mesh_spherical_parameterization)
   target_compile_definitions(${t} PRIVATE SMSP_SHARED_MESHES_DEFAULT="${SMSP_SHARED_MESHES}")
@@ -28,6 +30,15 @@ foreach(t test_validation test_weights test_certificate test_solver test_hard_in
 endforeach()
 if(SMSP_SANITIZE)
   target_compile_definitions(test_hard_inputs PRIVATE SMSP_SANITIZED_BUILD)
+endif()
+# OpenMesh (Debian's libopenmesh-dev) through CGAL's BGL adapter.
+find_package(OpenMesh QUIET)
+if(OpenMesh_FOUND AND TARGET OpenMesh::OpenMesh)
+  create_single_source_cgal_program("test_openmesh.cpp")
+  target_link_libraries(test_openmesh PRIVATE Surface_mesh_spherical_parameterization OpenMesh::OpenMesh)
+  target_compile_definitions(test_openmesh PRIVATE SMSP_SHARED_MESHES_DEFAULT="${SMSP_SHARED_MESHES}")
+else()
+  message("NOTICE: OpenMesh not found (Debian: libopenmesh-dev); test_openmesh is not built.")
 endif()
 
 # The command-line tool: exit code and one-line reason, on bundled inputs.
@@ -65,6 +76,23 @@ tool_test(nonmanifold_edge 1 "non-manifold edge" "${data}/bad_nonmanifold_edge_c
 tool_test(nonmanifold_vertex 1 "non-manifold vertex" "${data}/bad_nonmanifold_vertex_two_tets.off;${out}/x.off")
 tool_test(inconsistent_orientation 1 "not consistently oriented" "${data}/bad_inconsistent_orientation_tet.off;${out}/x.off")
 tool_test(quads 1 "faces that are not triangles" "${data}/bad_quads_only_cube.off;${out}/x.off")
+tool_test(off_binary_over_ascii 1 "shorter than its header promises: the OFF BINARY header promises 825635104 vertices and 858863648 faces, which take at least 23649439639 bytes; the file has 8404 bytes" "${data}/bad_off_binary_ascii_body.off;${out}/x.off")
+tool_test(memory_limit 1 "too large for the memory limit: 2930 vertices and 5856 faces need about 93 MB, the limit is 50 MB" "--max-memory;50;${data}/spot.off;${out}/x.off")
+
+# Many meshes in one call: the failed one is reported and the others are certified; the JSON
+# lines end with the summary. The manual's GNU parallel recipe, on two jobs.
+tool_test(batch 1 "summary: 2 of 3 meshes certified" "--output-dir;${out};${data}/dragknob.off;${data}/bad_genus3_elephant.off;${data}/spot.off")
+add_test(NAME tool_batch_report COMMAND ${CMAKE_COMMAND} -E cat ${out}/report.jsonl)
+set_tests_properties(tool_batch_report PROPERTIES DEPENDS tool_batch
+                     PASS_REGULAR_EXPRESSION "\"input\":\"[^\"]*bad_genus3_elephant.off\".*\"summary\":{\"certified\":2,")
+find_program(GNU_PARALLEL parallel)
+if(GNU_PARALLEL)
+  add_test(NAME tool_gnu_parallel COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_gnu_parallel.sh ${tool} ${out}/parallel
+                                          ${data}/dragknob.off ${data}/fandisk.off)
+  set_tests_properties(tool_gnu_parallel PROPERTIES PASS_REGULAR_EXPRESSION "certified 2 of 2")
+else()
+  message("NOTICE: GNU parallel not found (Debian: parallel); its recipe is not tested.")
+endif()
 
 # Too little memory: a clear message and exit code 1, not a crash (ASan reserves too much
 # address space for an address-space limit).
@@ -102,6 +130,9 @@ set_tests_properties(benchmark_smoke PROPERTIES PASS_REGULAR_EXPRESSION "dragkno
 add_test(NAME benchmark_diagnosis COMMAND benchmark_sphere --weights tutte --max-seconds 0 ${data}/spot.off)
 set_tests_properties(benchmark_diagnosis PROPERTIES PASS_REGULAR_EXPRESSION
                      "spot.off \\| 2930 \\| tutte .*bijective, not converged.*did not converge stopped.*\n- [^\n]*spot.off, tutte, block-ldlt: largest residual [0-9.e+-]+ at vertex")
+add_test(NAME benchmark_profile COMMAND benchmark_sphere --weights tutte --profile ${data}/spot.off)
+set_tests_properties(benchmark_profile PROPERTIES PASS_REGULAR_EXPRESSION
+                     "Profile of spot.off, tutte, block-ldlt.*\n\\| 2930 \\| [1-9][0-9]* \\| [1-9][0-9]* \\|.*Total: [1-9][0-9]* factorizations")
 add_test(NAME benchmark_distortion_smoke COMMAND benchmark_distortion --max-seconds 30 ${data}/dragknob.off)
 set_tests_properties(benchmark_distortion_smoke PROPERTIES
                      PASS_REGULAR_EXPRESSION "dragknob.off \\| 161 \\| two-hemispheres \\| [0-9.]+ / [0-9.]+ \\|.* \\| 0 \\| bijective")
@@ -116,7 +147,8 @@ if(DOXYGEN_FOUND)
   add_test(NAME doc_zero_warnings
            COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${DOXYGEN_EXECUTABLE}
                    -DDOC_DIR=${CMAKE_CURRENT_SOURCE_DIR}/../../doc/Surface_mesh_spherical_parameterization
-                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/doc -P ${CMAKE_CURRENT_SOURCE_DIR}/check_doc.cmake)
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/doc -DMATHJAX=${SMSP_MATHJAX_DIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_doc.cmake)
 else()
   message("NOTICE: doxygen not found; the documentation test is not registered.")
 endif()

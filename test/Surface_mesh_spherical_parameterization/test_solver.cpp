@@ -138,7 +138,7 @@ static void test_mobius_step(const std::string& file)
   const SMSP::internal::Spherical_system s = SMSP::internal::make_spherical_system(m, get(CGAL::vertex_index, m), wm);
   SMSP::internal::Positions x;
   SMSP::Multilevel_solver<> solver;
-  const SMSP::Solver_report report = solver.solve_rings(SMSP::internal::counterclockwise_rings(m, get(CGAL::vertex_index, m), wm), x);
+  const SMSP::Solver_report report = SMSP::internal::Solver_access::solve_rings(solver, SMSP::internal::counterclockwise_rings(m, get(CGAL::vertex_index, m), wm), x);
   SMSP_CHECK(report.status == SMSP::OK && SMSP::internal::non_positive_faces(s, x) == 0, file << ": solved, untangled");
   // Length 2: the linearized boost folds the cap c . x > 1/2; a stronger exact boost can turn
   // over dragknob's largest faces too. The boost is toward vertex 0, so that the test does not
@@ -285,7 +285,7 @@ static void test_tangled_relaxation()
     x.push_back(Eigen::Vector3d(start.point(v).x(), start.point(v).y(), start.point(v).z()));
   const double before = SMSP::internal::residual(s, x);
   SMSP::Relaxation_Newton_solver<> relaxation;
-  const SMSP::Solver_report r = relaxation.solve_system(s, x);
+  const SMSP::Solver_report r = SMSP::internal::Solver_access::solve_system(relaxation, s, x);
   std::cout << "triceratops (authalic) from a stalled state, residual " << before << ": " << r.sweeps
             << " sweeps, " << r.newton_iterations << " Newton steps, residual " << r.residual << std::endl;
   SMSP_CHECK(r.status == SMSP::OK && SMSP::internal::non_positive_faces(s, x) == 0, "triceratops: converged, valid");
@@ -361,7 +361,7 @@ static void test_hierarchy_race()
     SMSP::Multilevel_solver<> solver;
     solver.growth() = growth;
     solver.second_growth() = second_growth;
-    return solver.solve_rings(rings, x);
+    return SMSP::internal::Solver_access::solve_rings(solver, rings, x);
   };
   SMSP::internal::Positions x2, x3, raced, again;
   const SMSP::Solver_report r2 = solve(2, 0, x2), r3 = solve(3, 0, x3);
@@ -692,6 +692,39 @@ int main()
     SMSP_CHECK(r.solver.inverse_iterations > 0 && per_level == r.solver.inverse_iterations,
                "inverse iterations reported: " << r.solver.inverse_iterations << " total, " << per_level
                                                << " over the levels");
+  }
+
+  // The concurrency tag: on one thread the map is the same to the bit; the profile of the
+  // levels adds up to the report's totals.
+  {
+    Mesh m;
+    SMSP::IO::read_triangle_mesh("data/spot.off", m);
+    auto parallel = m.add_property_map<Mesh::Vertex_index, Point_3>("v:parallel").first;
+    auto sequential = m.add_property_map<Mesh::Vertex_index, Point_3>("v:sequential").first;
+    const SMSP::Parameterization_result rp =
+      SMSP::parameterize(m, parallel, SMSP::nonlinear_solver(SMSP::Multilevel_solver<CGAL::Default, CGAL::Parallel_tag>()));
+    const SMSP::Parameterization_result rs =
+      SMSP::parameterize(m, sequential, SMSP::nonlinear_solver(SMSP::Multilevel_solver<CGAL::Default, CGAL::Sequential_tag>()));
+    bool same = true;
+    for(auto v : vertices(m)) same = same && parallel[v] == sequential[v];
+    SMSP_CHECK(rp.is_valid() && rs.is_valid() && same, "spot: the same certified map with Parallel_tag and Sequential_tag");
+    std::size_t factorizations = 0, back_solves = 0, newton = 0, steps = 0;
+    for(const SMSP::Level_report& l : rp.solver.levels)
+    {
+      factorizations += l.factorizations;
+      back_solves += l.back_solves;
+      newton += l.newton_iterations;
+      steps += l.step_residuals.size();
+    }
+    SMSP_CHECK(factorizations == rp.solver.factorizations && back_solves == rp.solver.back_solves
+                 && newton == rp.solver.newton_iterations && steps <= newton && factorizations >= newton
+                 && back_solves >= newton && steps > 0,
+               "spot profile: " << factorizations << " factorizations, " << back_solves << " back-solves, " << newton
+                                << " Newton steps, " << steps << " step residuals");
+    const SMSP::Parameterization_result rr =
+      SMSP::parameterize(m, sequential, SMSP::nonlinear_solver(SMSP::Relaxation_Newton_solver<CGAL::Default, CGAL::Sequential_tag>()));
+    SMSP_CHECK(rr.is_valid() && rr.solver.factorizations >= rr.solver.newton_iterations,
+               "spot, Relaxation_Newton_solver on one thread: " << rr.message);
   }
 
   const std::string shared = shared_meshes();

@@ -71,7 +71,10 @@ int main()
     v[2] = "0 inf 0";
     expect_file(scratch("inf.off", join(v, 0, v.size())), SMSP::ERROR_NON_FINITE_COORDINATE, "vertex 0");
     expect_file(scratch("truncated.off", join(lines, 0, 2 + nv + nf / 2)), SMSP::ERROR_MALFORMED_FILE, "truncated");
-    expect_file(scratch("garbage.off", "OFF\n3 1 0\n0 0 zero\n"), SMSP::ERROR_MALFORMED_FILE, "not a number");
+    expect_file(scratch("garbage.off", "OFF\n3 1 0\n0 0 zero\n1 0 0\n0 1 0\n3 0 1 2\n"), SMSP::ERROR_MALFORMED_FILE,
+                "not a number");
+    expect_file(scratch("short.off", "OFF\n3 1 0\n0 0 zero\n"), SMSP::ERROR_FILE_TOO_SHORT,
+                "the OFF header promises 3 vertices and 1 faces, which take at least 35 bytes; the file has 20 bytes");
     expect_file(scratch("unknown.xyz", "1 2 3\n"), SMSP::ERROR_MALFORMED_FILE, "unsupported");
 
     std::vector<std::string> flipped = lines;
@@ -170,6 +173,15 @@ int main()
   for(int c = 0; c < SMSP::NUMBER_OF_ERROR_CODES; ++c)
     SMSP_CHECK(std::string(SMSP::get_error_message(c)).size() > 5, "message of code " << c);
   SMSP_CHECK(std::string(SMSP::get_error_message(SMSP::NUMBER_OF_ERROR_CODES)) == "unknown error code", "sentinel");
+
+  // The version string and number agree.
+  {
+    int major = -1, minor = -1, patch = -1;
+    char dot1 = 0, dot2 = 0;
+    std::istringstream(CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_VERSION) >> major >> dot1 >> minor >> dot2 >> patch;
+    SMSP_CHECK(dot1 == '.' && dot2 == '.' && CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_VERSION_NR == 10000 * major + 100 * minor + patch,
+               "version " << CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_VERSION);
+  }
 
   // The shared broken inputs: each its own precise error.
   const std::string shared = shared_meshes();

@@ -8,6 +8,8 @@
 
 /// \file Block_LDLT.h
 
+#include <CGAL/tags.h>
+
 #include <Eigen/Core>
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseCore>
@@ -20,6 +22,7 @@
 #include <cmath>
 #include <cstddef>
 #include <iterator>
+#include <limits>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -96,6 +99,13 @@ public:
       for(Index S : m_supernode_schedule[1]) rows += width(S);
     return rows;
   }
+
+  /// factors large matrices on two threads where the machine has two cores.
+  Block_LDLT() = default;
+  /// the same as the default constructor.
+  explicit Block_LDLT(CGAL::Parallel_tag) {}
+  /// factors every matrix on one thread (the factor is the same to the bit).
+  explicit Block_LDLT(CGAL::Sequential_tag) : m_parallel_blocks((std::numeric_limits<int>::max)()) {}
 
   /// the number of blocks from which a matrix is factored on two threads where the machine has
   /// two cores; 10,000 by default, to read or change before `analyzePattern()`.

@@ -39,6 +39,8 @@ enum Error_code
   ERROR_LINEAR_SOLVER,             ///< the sparse linear solver failed
   ERROR_NOT_CONVERGED,             ///< the nonlinear solver stopped before reaching the tolerance
   ERROR_NOT_BIJECTIVE,             ///< the exact certificate rejected the embedding
+  ERROR_FILE_TOO_SHORT,            ///< the file is shorter than the counts in its header require
+  ERROR_MEMORY_LIMIT,              ///< the mesh needs more memory than the limit allows
   NUMBER_OF_ERROR_CODES            ///< not a status: the number of codes
 };
 
@@ -68,7 +70,9 @@ inline const char* get_error_message(int code)
     "an invalid parameter was given",
     "the sparse linear solver failed",
     "the nonlinear solver did not converge",
-    "the spherical embedding is not bijective (exact certificate failed)"
+    "the spherical embedding is not bijective (exact certificate failed)",
+    "the file is shorter than its header promises",
+    "the mesh is too large for the memory limit"
   };
   static_assert(sizeof(messages) / sizeof(*messages) == NUMBER_OF_ERROR_CODES,
                 "one message per error code");

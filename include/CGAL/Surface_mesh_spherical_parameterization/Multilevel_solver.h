@@ -85,8 +85,13 @@ namespace Surface_mesh_spherical_parameterization {
 ///         `%Default` is `Eigen_pattern_reusing_solver_traits<Block_LDLT>`, which skips the
 ///         symbolic analysis when a matrix has the pattern of the one before
 ///
+/// \tparam ConcurrencyTag `CGAL::Parallel_tag` (default): the two hierarchies of
+///         `second_growth()` are solved at once on two threads, and `Block_LDLT` factors large
+///         matrices on two threads; `CGAL::Sequential_tag`: everything on one thread, the two
+///         hierarchies one after the other. The map is the same either way.
+///
 /// \cgalModels `SphericalNonlinearSolver`
-template <typename SparseLinearAlgebraTraits_d = CGAL::Default>
+template <typename SparseLinearAlgebraTraits_d = CGAL::Default, typename ConcurrencyTag = CGAL::Parallel_tag>
 class Multilevel_solver
 {
 public:
@@ -107,7 +112,9 @@ public:
   explicit Multilevel_solver(const Solver_options& options = Solver_options(),
                              const Linear_solver& linear_solver = Linear_solver())
     : m_options(options), m_linear_solver(linear_solver)
-  {}
+  {
+    if(!internal::is_parallel<ConcurrencyTag>()) internal::make_sequential(m_linear_solver);
+  }
 
   /// the limits and tolerance, to read or change.
   Solver_options& options() { return m_options; }
@@ -156,7 +163,9 @@ public:
     return r;
   }
 
-  /// \cond SKIP_IN_MANUAL
+private:
+  friend struct internal::Solver_access;
+
   // The hierarchy of growth() and, on a second thread, that of second_growth(): the
   // converged one of least work (see second_growth()).
   Solver_report solve_rings(std::vector<internal::Collapse_hierarchy::Ring> rings, internal::Positions& x)
@@ -200,9 +209,19 @@ public:
         race.cancel();
       }
     };
-    std::thread thread(run, 1, hierarchy, std::ref(y));
-    run(0, std::move(hierarchy), x);
-    thread.join();
+    if(internal::is_parallel<ConcurrencyTag>())
+    {
+      std::thread thread(run, 1, hierarchy, std::ref(y));
+      run(0, std::move(hierarchy), x);
+      thread.join();
+    }
+    else
+    {
+      // One after the other: the second stops once it has done the work with which the first
+      // converged, as in the race, so the result is the same.
+      run(0, hierarchy, x);
+      run(1, std::move(hierarchy), y);
+    }
     for(int k = 0; k < 2; ++k)
       if(error[k]) std::rethrow_exception(error[k]);
     // Converged before not; then least work, or else lower residual; ties to the first.
@@ -213,9 +232,7 @@ public:
     x.swap(y);
     return r[1];
   }
-  /// \endcond
 
-private:
   // The hierarchy solved with unguarded finishes; if that ends short of the tolerance before
   // the limits, once more without them (dragknob with cotangent weights: residual 7.6e-3 with
   // them, certified without), the converged result kept. The limits cover both runs.
@@ -249,11 +266,10 @@ private:
   // compete for the two cores. The linear solver of the first is the user's, restored after.
   struct One_thread
   {
-    template <typename AnyLinearSolver>
-    explicit One_thread(AnyLinearSolver&) {}
-    explicit One_thread(Eigen_pattern_reusing_solver_traits<Block_LDLT>& solver)
-      : blocks(&solver.solver().parallel_blocks()), saved(*blocks)
+    explicit One_thread(Linear_solver& solver) : blocks(internal::parallel_blocks_of(solver))
     {
+      if(!blocks) return;
+      saved = *blocks;
       *blocks = (std::numeric_limits<int>::max)();
     }
     One_thread(const One_thread&) = delete;
@@ -387,6 +403,8 @@ private:
     to.sweeps = from.sweeps;
     to.newton_iterations = from.newton_iterations;
     to.inverse_iterations = from.inverse_iterations;
+    to.factorizations = from.factorizations;
+    to.back_solves = from.back_solves;
   }
 
   // The level needs no more Newton steps: converged, cancelled, or the linear solver failed.
@@ -515,11 +533,17 @@ private:
         ++steps)
     {
       const double before = res;
-      const std::size_t factorizations = newton.factorizations(), trials = newton.trials();
+      const std::size_t factorizations = newton.factorizations(), back_solves = newton.back_solves(),
+                        trials = newton.trials();
       const auto outcome = newton.step(s, x, res, keep_positive, [&] { return stop(r, res); });
       count_work(s.n, double(newton.factorizations() - factorizations), double(newton.trials() - trials));
+      level.factorizations += newton.factorizations() - factorizations;
+      r.factorizations += newton.factorizations() - factorizations;
+      level.back_solves += newton.back_solves() - back_solves;
+      r.back_solves += newton.back_solves() - back_solves;
       if(outcome == Newton::SOLVER_FAILED) { r.status = ERROR_LINEAR_SOLVER; break; }
       if(outcome != Newton::STEP_TAKEN) break;
+      level.step_residuals.push_back(res);
       ++level.newton_iterations;
       ++r.newton_iterations;
       slow = res > 0.9 * before ? slow + 1 : 0;
@@ -537,6 +561,7 @@ private:
                      const internal::Spherical_system* finest, double t0, Level_report& level, Solver_report& r,
                      internal::Stop_condition& stop)
   {
+    stop.set_level_vertices(s.n);
     for(int k = 0; k < m_sweeps; ++k) guarded_sweep(s, x);
     count_work(s.n, 0, 0, m_sweeps);
     level.sweeps += m_sweeps;
@@ -549,6 +574,10 @@ private:
       count_work(s.n, 0, 0, double(inverse));
       level.inverse_iterations += inverse;
       r.inverse_iterations += inverse;
+      ++level.factorizations;  // the level's Laplacian
+      ++r.factorizations;
+      level.back_solves += inverse;
+      r.back_solves += inverse;
     }
     m_refreeze = finest != nullptr;
     double res = newton_level(s, x, tolerance, level, r, stop);
@@ -558,7 +587,7 @@ private:
     // Relaxation may end tangled, collapsed or farther from the solution; then the level keeps
     // its Newton iterate.
     const internal::Positions valid = x;
-    Relaxation_Newton_solver<Linear_solver> fallback(m_options, m_linear_solver);
+    Relaxation_Newton_solver<Linear_solver, ConcurrencyTag> fallback(m_options, m_linear_solver);
     fallback.options().tolerance = tolerance;
     fallback.options().max_seconds = m_options.max_seconds - stop.seconds();
     // A level below the input mesh is only a start for the next one, which often converges
@@ -566,10 +595,14 @@ private:
     // (armadillo_loop1, cotangent weights: 32,185 sweeps on the level of 331 vertices, 100,365
     // on the level of 4,875).
     if(!finest) fallback.options().max_sweeps = (std::min)(fallback.options().max_sweeps, m_level_fallback_sweeps);
-    const Solver_report f = fallback.solve_system(s, x);
+    const Solver_report f = internal::Solver_access::solve_system(fallback, s, x);
     count_work(s.n, double(f.newton_iterations), 0, double(f.sweeps));
     level.sweeps += f.sweeps;
     level.newton_iterations += f.newton_iterations;
+    level.factorizations += f.factorizations;
+    level.back_solves += f.back_solves;
+    r.factorizations += f.factorizations;
+    r.back_solves += f.back_solves;
     r.sweeps += f.sweeps;
     r.newton_iterations += f.newton_iterations;
     r.cancelled = r.cancelled || f.cancelled;

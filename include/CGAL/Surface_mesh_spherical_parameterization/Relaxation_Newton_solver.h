@@ -13,6 +13,7 @@
 #include <CGAL/Surface_mesh_spherical_parameterization/Solver_report.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/Spherical_system.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/Stop_condition.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/internal/concurrency.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/tangent_newton.h>
 
 #include <CGAL/Default.h>
@@ -23,6 +24,10 @@
 
 namespace CGAL {
 namespace Surface_mesh_spherical_parameterization {
+
+namespace internal {
+struct Solver_access;
+}
 
 /// \ingroup PkgSphericalParameterizationSolvers
 /// \brief solves the 4n equations of Gotsman, Gu and Sheffer by centred relaxation, then Newton.
@@ -49,8 +54,11 @@ namespace Surface_mesh_spherical_parameterization {
 ///         `Eigen_pattern_reusing_solver_traits<Block_LDLT>`, which skips the symbolic analysis
 ///         when a matrix has the pattern of the one before
 ///
+/// \tparam ConcurrencyTag `CGAL::Parallel_tag` (default): `Block_LDLT` factors large matrices
+///         on two threads; `CGAL::Sequential_tag`: on one. The map is the same either way.
+///
 /// \cgalModels `SphericalNonlinearSolver`
-template <typename SparseLinearAlgebraTraits_d = CGAL::Default>
+template <typename SparseLinearAlgebraTraits_d = CGAL::Default, typename ConcurrencyTag = CGAL::Parallel_tag>
 class Relaxation_Newton_solver
 {
 public:
@@ -67,7 +75,9 @@ public:
   explicit Relaxation_Newton_solver(const Solver_options& options = Solver_options(),
                                     const Linear_solver& linear_solver = Linear_solver())
     : m_options(options), m_linear_solver(linear_solver)
-  {}
+  {
+    if(!internal::is_parallel<ConcurrencyTag>()) internal::make_sequential(m_linear_solver);
+  }
 
   /// the limits and tolerance, to read or change.
   Solver_options& options() { return m_options; }
@@ -98,7 +108,9 @@ public:
     return r;
   }
 
-  /// \cond SKIP_IN_MANUAL
+private:
+  friend struct internal::Solver_access;
+
   Solver_report solve_system(const internal::Spherical_system& s, internal::Positions& x)
   {
     internal::Stop_condition stop(m_options);
@@ -155,9 +167,7 @@ public:
       r.status = res <= m_options.tolerance ? OK : ERROR_NOT_CONVERGED;
     return r;
   }
-  /// \endcond
 
-private:
   // The time limit and the progress callback, checked between sweeps and between Newton steps.
   bool must_stop(Solver_report& r, double res) { return (*m_stop)(r, res); }
 
@@ -171,7 +181,10 @@ private:
     for(std::size_t k = 0; k < max_steps && r.newton_iterations < m_options.max_newton_iterations
                            && res > 1e-2 * m_options.tolerance && !must_stop(r, res); ++k)
     {
+      const std::size_t factorizations = step.factorizations(), back_solves = step.back_solves();
       const auto outcome = step.step(s, x, res, keep_positive, [&] { return must_stop(r, res); });
+      r.factorizations += step.factorizations() - factorizations;
+      r.back_solves += step.back_solves() - back_solves;
       if(outcome == Newton::SOLVER_FAILED) return res <= m_options.tolerance;
       if(outcome != Newton::STEP_TAKEN) break;
       ++r.newton_iterations;
@@ -265,6 +278,27 @@ private:
   Solver_options m_options;
   Linear_solver m_linear_solver;
 };
+
+namespace internal {
+
+// The solvers' entry points on the package's internal types, for the multilevel solver and
+// the tests; not part of the public interface.
+struct Solver_access
+{
+  template <typename Solver>
+  static Solver_report solve_system(Solver& solver, const Spherical_system& s, Positions& x)
+  {
+    return solver.solve_system(s, x);
+  }
+
+  template <typename Solver, typename Rings>
+  static Solver_report solve_rings(Solver& solver, Rings rings, Positions& x)
+  {
+    return solver.solve_rings(std::move(rings), x);
+  }
+};
+
+} // namespace internal
 
 } // namespace Surface_mesh_spherical_parameterization
 } // namespace CGAL

@@ -26,6 +26,7 @@ struct Solver_progress
   std::size_t newton_iterations = 0;  ///< Newton steps accepted so far
   double residual = 0;                ///< current max norm of the 4n equations
   double seconds = 0;                 ///< time spent so far
+  std::size_t level_vertices = 0;     ///< vertices of the level being solved (`Multilevel_solver`; 0 otherwise)
 };
 
 /// \ingroup PkgSphericalParameterizationSolvers
@@ -54,6 +55,9 @@ struct Level_report
   std::size_t inverse_iterations = 0; ///< Laplacian inverse iterations accepted on the level
   std::size_t newton_iterations = 0;  ///< Newton steps accepted on the level
   std::size_t unguarded_finishes = 0; ///< runs of unguarded Newton steps kept on the level (see `Multilevel_solver`)
+  std::size_t factorizations = 0;     ///< sparse factorizations on the level (Newton matrices and Laplacians)
+  std::size_t back_solves = 0;        ///< solves with a factorization (one per Newton matrix, one per inverse iteration)
+  std::vector<double> step_residuals; ///< the residual after each accepted Newton step of the level's own Newton runs
   double residual = 0;                ///< max norm of the level's equations when the level was left
   double seconds = 0;                 ///< time spent on the level, re-insertions included
 };
@@ -66,6 +70,8 @@ struct Solver_report
   std::size_t sweeps = 0;                   ///< relaxation sweeps done
   std::size_t newton_iterations = 0;        ///< Newton steps accepted
   std::size_t inverse_iterations = 0;       ///< Laplacian inverse iterations accepted (multilevel solver)
+  std::size_t factorizations = 0;           ///< sparse factorizations done
+  std::size_t back_solves = 0;              ///< solves with a factorization
   double residual = std::numeric_limits<double>::infinity(); ///< final max norm of the 4n equations
   double min_alpha = 0;                     ///< smallest Lagrange multiplier alpha_i (a solution has all > 0)
   bool cancelled = false;                   ///< the progress callback or the time limit stopped the solve

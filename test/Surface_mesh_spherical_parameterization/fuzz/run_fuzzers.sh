@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Builds the seed corpora (bundled meshes and broken inputs, plus ../shared/meshes/bad and the
 # small shared meshes when present) and runs each fuzzer with a fixed seed for a fixed number
-# of executions (about a minute each on a 2-core machine), so that a run is reproducible.
+# of executions (about a minute each on a 2-core machine), so that a run is reproducible. Each
+# input must be answered within 10 s, 2 GB of resident memory (ASan's included) and no single
+# allocation of 200 MB.
 # Usage: run_fuzzers.sh BUILD_DIR [SCALE]   (SCALE multiplies the numbers of executions)
 set -euo pipefail
 build=$1
@@ -25,7 +27,11 @@ if [ -d "$shared/bad" ]; then
 else
   echo "NOTICE: ../shared/meshes not found; seeds from the bundled data only"
 fi
+# Header mutations (file_mutations.h): magic words, counts off by one and by 10^9, negative or
+# missing counts, ASCII/binary confusion, in every format.
+"$build/test/Surface_mesh_spherical_parameterization/make_read_seeds" "$data/dragknob.off" "$work/read"
 head -c 400 /dev/zero > "$work/certify/zeros"
+limits="-rss_limit_mb=2048 -malloc_limit_mb=200 -timeout=10"
 runs_read=$((3000 * scale)); runs_certify=$((200000 * scale))
 for target in read certify; do
   runs_var=runs_$target; runs=${!runs_var}
@@ -33,11 +39,11 @@ for target in read certify; do
   # Inputs that once failed (regressions/<target>-*) must pass first.
   for r in "$here"/regressions/"$target"-*; do
     [ -e "$r" ] || continue
-    "$fuzzer" "$r" > "$work/regression.log" 2>&1 || { cat "$work/regression.log"; echo "regression $r fails"; exit 1; }
+    "$fuzzer" $limits "$r" > "$work/regression.log" 2>&1 || { cat "$work/regression.log"; echo "regression $r fails"; exit 1; }
     echo "regression $(basename "$r"): passes"
   done
   echo "== fuzz_$target: $runs executions, seed 1"
-  if ! "$fuzzer" "$work/$target" -seed=1 -runs="$runs" -rss_limit_mb=4096 -timeout=30 -print_final_stats=1 \
+  if ! "$fuzzer" "$work/$target" -seed=1 -runs="$runs" $limits -print_final_stats=1 \
        -artifact_prefix="$work/artifacts/" > "$work/$target.log" 2>&1; then
     grep -E "ERROR|SUMMARY|runtime error|Test unit" "$work/$target.log" | head -n 20
     echo "fuzz_$target found a failure: see $work/artifacts"

@@ -8,6 +8,7 @@
 
 /// \file read_triangle_mesh.h
 
+#include <CGAL/Surface_mesh_spherical_parameterization/IO/read_mesh_file_header.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/validate.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/diagnose_file.h>
 
@@ -29,13 +30,63 @@ namespace Surface_mesh_spherical_parameterization {
 namespace IO {
 
 /// \ingroup PkgSphericalParameterizationIO
-/// \brief reads a file as a polygon soup, checks it with `validate_polygon_soup()`, and only
-/// if it is a valid closed genus-0 triangle mesh, builds `tm` from it.
+/// \brief reads a file as a polygon soup, with its size checked against its header first.
 ///
-/// Reading goes through `CGAL::IO::read_polygon_soup()` (OFF, OBJ, PLY, STL, TS, VTP, 3MF).
-/// ASCII OFF files are scanned first (CGAL's OFF reader trusts the counts and indices it reads),
-/// and when the reader refuses an OBJ file, it is scanned to name the defect (non-finite
-/// coordinate, index out of range, truncation). The vertex order of the file is kept.
+/// Reading goes through `CGAL::IO::read_polygon_soup()` (OFF, OBJ, PLY, STL, TS, VTP, 3MF), after
+/// `read_mesh_file_header()` has checked that the file can hold what its header promises (CGAL's
+/// readers allocate what a header or a face's vertex count says). ASCII OFF files are scanned
+/// first, one token at a time (CGAL's OFF reader trusts the indices it reads), and when the
+/// reader refuses an OFF or OBJ file, it is scanned to name the defect (non-finite
+/// coordinate, index out of range, truncation). The soup is not validated.
+///
+/// \tparam Point a point type CGAL's readers construct from three coordinates
+///
+/// \param filename the file to read
+/// \param points the vertices, in the order of the file; cleared first
+/// \param polygons the faces, as indices into `points`; cleared first
+/// \return `OK`, or the reason the file cannot be read (with `vertices` and `faces` when known)
+template <typename Point>
+Validation_report read_checked_polygon_soup(const std::string& filename, std::vector<Point>& points,
+                                            std::vector<std::vector<std::size_t>>& polygons)
+{
+  points.clear();
+  polygons.clear();
+  Mesh_file_header header;
+  const Validation_report checked = read_mesh_file_header(filename, header);
+  if(checked.status != OK) return checked;
+  if(header.format == "OFF")
+  {
+    std::ifstream in(filename);
+    const Validation_report scan = internal::scan_off(in);
+    if(scan.status != OK) return scan;
+  }
+  bool read = false;
+  try
+  {
+    read = CGAL::IO::read_polygon_soup(filename, points, polygons, CGAL::parameters::verbose(false));
+  }
+  catch(const std::bad_alloc&)  // a count the checks above cannot see (PLY or OFF colours)
+  {
+    return internal::fail(Validation_report(), ERROR_MALFORMED_FILE, "a count in the file is too large to be real");
+  }
+  catch(const std::length_error&)
+  {
+    return internal::fail(Validation_report(), ERROR_MALFORMED_FILE, "a count in the file is too large to be real");
+  }
+  if(!read)
+  {
+    points.clear();
+    polygons.clear();
+    return internal::diagnose_unreadable_file(filename);
+  }
+  return Validation_report();
+}
+
+/// \ingroup PkgSphericalParameterizationIO
+/// \brief reads a file with `read_checked_polygon_soup()`, checks it with `validate_polygon_soup()`,
+/// and only if it is a valid closed genus-0 triangle mesh, builds `tm` from it.
+///
+/// The vertex order of the file is kept.
 ///
 /// \tparam TriangleMesh a model of `MutableFaceGraph` with an internal point property map
 ///
@@ -51,36 +102,10 @@ Validation_report read_triangle_mesh(const std::string& filename, TriangleMesh& 
   typedef typename boost::property_traits<
     typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type Point;
   clear(tm);
-  {
-    std::ifstream probe(filename, std::ios::binary);
-    if(!probe)
-      return internal::fail(Validation_report(), ERROR_CANNOT_READ_FILE, "'" + filename + "'");
-    if(probe.peek() == std::ifstream::traits_type::eof())
-      return internal::fail(Validation_report(), ERROR_EMPTY_FILE, "'" + filename + "' has 0 bytes");
-  }
   std::vector<Point> points;
   std::vector<std::vector<std::size_t>> polygons;
-  if(internal::is_ascii_off(filename))
-  {
-    std::ifstream in(filename);
-    const Validation_report scan = internal::scan_off(in);
-    if(scan.status != OK) return scan;
-  }
-  bool read = false;
-  try
-  {
-    read = CGAL::IO::read_polygon_soup(filename, points, polygons, CGAL::parameters::verbose(false));
-  }
-  catch(const std::bad_alloc&)  // CGAL's readers allocate what a header or a face size claims
-  {
-    return internal::fail(Validation_report(), ERROR_MALFORMED_FILE, "a count in the file is too large to be real");
-  }
-  catch(const std::length_error&)
-  {
-    return internal::fail(Validation_report(), ERROR_MALFORMED_FILE, "a count in the file is too large to be real");
-  }
-  if(!read)
-    return internal::diagnose_unreadable_file(filename);
+  const Validation_report read = read_checked_polygon_soup(filename, points, polygons);
+  if(read.status != OK) return read;
   Validation_report r = validate_polygon_soup(points, polygons);
   if(triangulate && r.status == ERROR_NOT_TRIANGLE_MESH)
   {

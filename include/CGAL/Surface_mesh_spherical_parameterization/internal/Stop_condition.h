@@ -31,6 +31,9 @@ public:
 
   double seconds() const { return std::chrono::duration<double>(Clock::now() - m_start).count(); }
 
+  // The level being solved, for the progress callback (0: not a multilevel solve).
+  void set_level_vertices(std::size_t n) { m_level_vertices = n; }
+
   // One more reason to stop, asked first at every check (see internal::Hierarchy_race).
   void set_abort(std::function<bool()> abort) { m_abort = std::move(abort); }
 
@@ -44,7 +47,7 @@ public:
     if(m_options.progress && now - m_last_progress >= m_options.progress_interval)
     {
       m_last_progress = now;
-      const Solver_progress p{r.sweeps, r.newton_iterations, residual, now};
+      const Solver_progress p{r.sweeps, r.newton_iterations, residual, now, m_level_vertices};
       if(!m_options.progress(p)) return r.cancelled = true;
     }
     return false;
@@ -56,6 +59,7 @@ private:
   Clock::time_point m_start = Clock::now();
   double m_last_progress = 0;
   std::function<bool()> m_abort;
+  std::size_t m_level_vertices = 0;
 };
 
 } // namespace internal

@@ -6,11 +6,13 @@
 #ifndef CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_INTERNAL_DIAGNOSE_FILE_H
 #define CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_INTERNAL_DIAGNOSE_FILE_H
 
+#include <CGAL/Surface_mesh_spherical_parameterization/internal/mesh_file_formats.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/validate.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -29,97 +31,111 @@ inline bool parse_number(const std::string& token, double& value)
   return e != b && *e == '\0';
 }
 
-inline std::string extension_of(const std::string& filename)
+// Tokens of ASCII OFF text, one at a time with their line numbers; '#' starts a comment.
+class Off_tokens
 {
-  const std::size_t dot = filename.find_last_of('.');
-  std::string ext = dot == std::string::npos ? "" : filename.substr(dot + 1);
-  for(char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
+  std::istream& in_;
+  std::size_t line_ = 1;
+
+public:
+  explicit Off_tokens(std::istream& in) : in_(in) {}
+  std::size_t line() const { return line_; }
+
+  // The next token; with `same_line`, only a token on the current line.
+  bool next(std::string& t, bool same_line = false)
+  {
+    t.clear();
+    for(int c; (c = in_.peek()) != EOF;)
+    {
+      if(c == '#') in_.ignore(std::numeric_limits<std::streamsize>::max(), '\n'), in_.unget();
+      else if(c == '\n') { if(same_line) return false; in_.get(); ++line_; }
+      else if(std::isspace(c)) in_.get();
+      else break;
+    }
+    for(int c; (c = in_.peek()) != EOF && !std::isspace(c) && c != '#';) t.push_back(char(in_.get()));
+    return !t.empty();
+  }
+
+  void skip_line()
+  {
+    for(int c; (c = in_.get()) != EOF;)
+      if(c == '\n') { ++line_; return; }
+  }
+};
 
 // Finds the first defect of ASCII OFF text; the status stays OK if there is none. Run before
-// CGAL's OFF reader too, which allocates what the header and each face size claim, and converts
-// negative or fractional indices to unsigned integers without a check.
+// CGAL's OFF reader too, which converts negative or fractional indices to unsigned integers
+// without a check. Memory stays independent of the file: one token at a time.
 inline Validation_report scan_off(std::istream& in)
 {
   Validation_report r;
-  std::vector<std::string> tokens;
-  std::vector<std::size_t> lines;
-  std::string line;
-  for(std::size_t ln = 1; std::getline(in, line); ++ln)
+  Off_tokens tokens(in);
+  std::string t;
+  if(!tokens.next(t)) return fail(r, ERROR_MALFORMED_FILE, "no valid OFF header (counts of vertices, faces, edges)");
+  std::size_t numbers_per_vertex = 3;
+  const std::size_t off = t.size() >= 3 ? t.rfind("OFF") : std::string::npos;
+  const bool keyword = off != std::string::npos && off + 3 == t.size();
+  if(keyword && t.find('4') < off) ++numbers_per_vertex;
+  if(keyword && off > 0 && t[off - 1] == 'n')
   {
-    line = line.substr(0, line.find('#'));
-    std::istringstream ls(line);
-    for(std::string t; ls >> t;) { tokens.push_back(t); lines.push_back(ln); }
+    double d;
+    if(!tokens.next(t) || !parse_number(t, d) || d < 1 || d != std::floor(d) || d > 1e6)
+      return fail(r, ERROR_MALFORMED_FILE, "no valid nOFF dimension");
+    numbers_per_vertex += std::size_t(d) - 3;
   }
-  std::size_t k = 0;
-  if(k < tokens.size() && tokens[k].size() >= 3 && tokens[k].compare(tokens[k].size() - 3, 3, "OFF") == 0) ++k;
-  double nv = 0, nf = 0, ne = 0;
-  if(k + 3 > tokens.size() || !parse_number(tokens[k], nv) || !parse_number(tokens[k + 1], nf)
-     || !parse_number(tokens[k + 2], ne))
-    return fail(r, ERROR_MALFORMED_FILE, "no valid OFF header (counts of vertices, faces, edges)");
-  k += 3;
+  // The counts follow the keyword; a file without one starts with them.
+  double counts[3];
+  for(int i = 0; i < 3; ++i)
+    if(((i > 0 || keyword) && !tokens.next(t)) || !parse_number(t, counts[i]))
+      return fail(r, ERROR_MALFORMED_FILE, "no valid OFF header (counts of vertices, faces, edges)");
+  const double nv = counts[0], nf = counts[1];
   if(nv < 0 || nf < 0 || nv != std::floor(nv) || nf != std::floor(nf))
     return fail(r, ERROR_MALFORMED_FILE, "the OFF header counts are not non-negative integers");
-  if(nv > double(tokens.size()) || nf > double(tokens.size()))
-    return fail(r, ERROR_MALFORMED_FILE, "truncated: the header promises " + tokens[k - 3] + " vertices and "
-                                         + tokens[k - 2] + " faces, more than the file holds");
   r.vertices = static_cast<std::size_t>(nv);
   r.faces = static_cast<std::size_t>(nf);
   for(std::size_t v = 0; v < r.vertices; ++v)
   {
-    const std::size_t ln = k < lines.size() ? lines[k] : 0;
-    for(int c = 0; c < 3; ++c, ++k)
+    std::size_t ln = 0;
+    for(std::size_t c = 0; c < numbers_per_vertex; ++c)
     {
       double x;
-      if(k >= tokens.size())
+      if(!tokens.next(t))
         return fail(r, ERROR_MALFORMED_FILE, "truncated: the header promises " + std::to_string(r.vertices)
                                              + " vertices, the file ends at vertex " + std::to_string(v));
-      if(!parse_number(tokens[k], x))
-        return fail(r, ERROR_MALFORMED_FILE, "line " + std::to_string(lines[k]) + ": '" + tokens[k]
-                                             + "' is not a number");
+      if(c == 0) ln = tokens.line();
+      if(!parse_number(t, x))
+        return fail(r, ERROR_MALFORMED_FILE, "line " + std::to_string(tokens.line()) + ": '" + t + "' is not a number");
       if(!std::isfinite(x))
         return fail(r, ERROR_NON_FINITE_COORDINATE, "vertex " + std::to_string(v) + " (line "
-                                                    + std::to_string(ln) + ") has coordinate '" + tokens[k] + "'");
+                                                    + std::to_string(ln) + ") has coordinate '" + t + "'");
     }
-    // Skip optional per-vertex data (colours, normals) up to the next line.
-    while(k < tokens.size() && lines[k] == ln) ++k;
+    tokens.skip_line();  // optional per-vertex data (colours, normals)
   }
   for(std::size_t f = 0; f < r.faces; ++f)
   {
     double deg;
-    if(k >= tokens.size())
+    if(!tokens.next(t))
       return fail(r, ERROR_MALFORMED_FILE, "truncated: the header promises " + std::to_string(r.faces)
                                            + " faces, the file ends after " + std::to_string(f));
-    const std::size_t ln = lines[k];
-    if(!parse_number(tokens[k++], deg) || deg < 1 || deg != std::floor(deg) || deg > double(tokens.size() - k))
+    const std::size_t ln = tokens.line();
+    if(!parse_number(t, deg) || deg < 1 || deg != std::floor(deg))
       return fail(r, ERROR_MALFORMED_FILE, "line " + std::to_string(ln) + ": bad face size");
-    for(std::size_t c = 0; c < static_cast<std::size_t>(deg); ++c, ++k)
+    for(double c = 0; c < deg; ++c)
     {
       double idx;
-      if(k >= tokens.size() || lines[k] != ln)
+      if(!tokens.next(t, true))
         return fail(r, ERROR_MALFORMED_FILE, "truncated face " + std::to_string(f) + " (line "
                                              + std::to_string(ln) + ")");
-      if(!parse_number(tokens[k], idx) || idx != std::floor(idx))
-        return fail(r, ERROR_MALFORMED_FILE, "line " + std::to_string(ln) + ": '" + tokens[k]
-                                             + "' is not a vertex index");
+      if(!parse_number(t, idx) || idx != std::floor(idx))
+        return fail(r, ERROR_MALFORMED_FILE, "line " + std::to_string(ln) + ": '" + t + "' is not a vertex index");
       if(idx < 0 || idx >= nv)
         return fail(r, ERROR_INDEX_OUT_OF_RANGE, "face " + std::to_string(f) + " (line " + std::to_string(ln)
-                                                 + ") uses vertex " + tokens[k] + " but there are "
+                                                 + ") uses vertex " + t + " but there are "
                                                  + std::to_string(r.vertices) + " vertices");
     }
-    while(k < tokens.size() && lines[k] == ln) ++k;
+    tokens.skip_line();  // optional face colour
   }
   return r;
-}
-
-inline bool is_ascii_off(const std::string& filename)
-{
-  if(extension_of(filename) != "off") return false;
-  std::ifstream in(filename);
-  std::string first;
-  std::getline(in, first);
-  return first.find("BINARY") == std::string::npos;
 }
 
 inline Validation_report diagnose_obj(std::istream& in)

@@ -51,6 +51,7 @@ public:
   // The factorizations and trial steps done so far: their counts measure work independently
   // of timing (see internal::Hierarchy_race).
   std::size_t factorizations() const { return m_factorizations; }
+  std::size_t back_solves() const { return m_back_solves; }
   std::size_t trials() const { return m_trials; }
 
   enum Outcome { STEP_TAKEN, NO_DESCENT, SOLVER_FAILED };
@@ -120,7 +121,12 @@ public:
         assemble(s, x, t1, t2, id1, id2, shift, A, B);
         double det = 1;
         ++m_factorizations;
-        bool solved = m_solver.factor(A, det) && m_solver.linear_solver(B, D) && det == 1;
+        bool solved = m_solver.factor(A, det);
+        if(solved)
+        {
+          ++m_back_solves;
+          solved = m_solver.linear_solver(B, D) && det == 1;
+        }
         for(long k = 0; solved && k < m; ++k)
           solved = std::isfinite(D[k]);
         if(solved && whole_system) solved = correct_gauge(s, x, t1, t2, id1, id2, a, b, shift, D);
@@ -542,7 +548,7 @@ private:
   bool m_mobius_steps;
   bool m_refreeze;
   std::size_t m_refrozen_steps = 0;
-  std::size_t m_factorizations = 0, m_trials = 0;
+  std::size_t m_factorizations = 0, m_back_solves = 0, m_trials = 0;
 };
 
 } // namespace internal

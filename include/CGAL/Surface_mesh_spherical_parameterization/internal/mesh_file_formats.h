@@ -1,0 +1,396 @@
+// Copyright (c) 2026 The Surface_mesh_spherical_parameterization authors.
+// This file is part of Surface_mesh_spherical_parameterization, a CGAL-style package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s) : Surface_mesh_spherical_parameterization developers
+
+#ifndef CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_INTERNAL_MESH_FILE_FORMATS_H
+#define CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_INTERNAL_MESH_FILE_FORMATS_H
+
+#include <CGAL/Surface_mesh_spherical_parameterization/IO/Mesh_file_header.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/validate.h>
+
+#include <cctype>
+#include <cstdint>
+#include <istream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Surface_mesh_spherical_parameterization {
+namespace internal {
+
+// The header of each format the tool reads, and the element sizes in its body, checked
+// against the file's size: CGAL's readers allocate what a header or a face's vertex count
+// says before reading what follows.
+
+typedef std::uintmax_t Bytes;
+const Bytes saturated = std::numeric_limits<Bytes>::max();
+
+inline Bytes add_sat(Bytes a, Bytes b) { return a > saturated - b ? saturated : a + b; }
+inline Bytes mul_sat(Bytes a, Bytes b) { return b != 0 && a > saturated / b ? saturated : a * b; }
+
+// A non-negative integer count as text; false if it is not one. Values past 2^64 saturate.
+inline bool parse_count(const std::string& t, Bytes& value)
+{
+  if(t.empty()) return false;
+  value = 0;
+  for(char c : t)
+  {
+    if(c < '0' || c > '9') return false;
+    value = add_sat(mul_sat(value, 10), Bytes(c - '0'));
+  }
+  return true;
+}
+
+inline Validation_report too_short(const IO::Mesh_file_header& h, const std::string& what)
+{
+  Validation_report r;
+  r.vertices = std::size_t(std::min<Bytes>(h.vertices, std::numeric_limits<std::size_t>::max()));
+  r.faces = std::size_t(std::min<Bytes>(h.faces, std::numeric_limits<std::size_t>::max()));
+  return fail(r, ERROR_FILE_TOO_SHORT, what + "; the file has " + std::to_string(h.file_size) + " bytes");
+}
+
+inline Validation_report check_promise(const IO::Mesh_file_header& h)
+{
+  if(h.minimum_size <= h.file_size) return Validation_report();
+  const std::string need = h.minimum_size == saturated ? "more than 2^64" : "at least " + std::to_string(h.minimum_size);
+  return too_short(h, "the " + h.format + " header promises " + std::to_string(h.vertices) + " vertices and "
+                      + std::to_string(h.faces) + " faces, which take " + need + " bytes");
+}
+
+inline std::string extension_of(const std::string& filename)
+{
+  const std::size_t dot = filename.find_last_of('.');
+  std::string ext = dot == std::string::npos ? "" : filename.substr(dot + 1);
+  for(char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+// ---- OFF ------------------------------------------------------------------------------------
+
+struct Off_keyword
+{
+  bool found = false, binary = false, dimensional = false, homogeneous = false, normals = false,
+       colors = false, textures = false;
+};
+
+inline void skip_space_and_comments(std::istream& in)
+{
+  for(int c; (c = in.peek()) != EOF;)
+  {
+    if(c == '#') { std::string rest; std::getline(in, rest); }
+    else if(std::isspace(c)) in.get();
+    else return;
+  }
+}
+
+// Reads the keyword ([ST][C][N][4][n]OFF) and a following BINARY as CGAL's OFF scanner does.
+inline Off_keyword read_off_keyword(std::istream& in)
+{
+  Off_keyword k;
+  skip_space_and_comments(in);
+  std::string word;
+  while(std::isalnum(in.peek())) word.push_back(char(in.get()));
+  std::size_t j = 0;
+  if(word.compare(j, 2, "ST") == 0) { k.textures = true; j += 2; }
+  if(j < word.size() && word[j] == 'C') { k.colors = true; ++j; }
+  if(j < word.size() && word[j] == 'N') { k.normals = true; ++j; }
+  if(j < word.size() && word[j] == '4') { k.homogeneous = true; ++j; }
+  if(j < word.size() && word[j] == 'n') { k.dimensional = true; ++j; }
+  k.found = word.substr(j) == "OFF";
+  if(!k.found) return k;
+  skip_space_and_comments(in);
+  if(std::isalpha(in.peek()))
+  {
+    std::string next;
+    while(std::isalnum(in.peek())) next.push_back(char(in.get()));
+    k.binary = next == "BINARY";
+    k.found = k.binary;
+    std::string rest;
+    std::getline(in, rest);
+  }
+  return k;
+}
+
+inline bool read_be32(std::istream& in, std::int32_t& v)
+{
+  unsigned char b[4];
+  if(!in.read(reinterpret_cast<char*>(b), 4)) return false;
+  v = std::int32_t((std::uint32_t(b[0]) << 24) | (std::uint32_t(b[1]) << 16) | (std::uint32_t(b[2]) << 8) | b[3]);
+  return true;
+}
+
+// Binary OFF: the counts are 32-bit big-endian integers; a vertex takes at least 12 bytes and
+// a face at least 16 (its vertex count and three indices). Without per-vertex colours the
+// vertex size is fixed, and each face's vertex count is checked against the bytes left.
+inline Validation_report check_binary_off(std::istream& in, const Off_keyword& k, IO::Mesh_file_header& h)
+{
+  h.format = "OFF BINARY";
+  std::int32_t counts[4] = {0, 0, 0, 0};
+  const int n = k.dimensional ? 4 : 3;
+  for(int i = 0; i < n; ++i)
+    if(!read_be32(in, counts[i]))
+      return too_short(h, "the OFF BINARY header needs " + std::to_string(4 * n) + " bytes of counts after its keyword");
+  const std::int32_t nv = counts[n - 3], nf = counts[n - 2];
+  if(nv < 0 || nf < 0)
+    return fail(Validation_report(), ERROR_MALFORMED_FILE, "the OFF BINARY header has a negative count ("
+                                                            + std::to_string(nv) + " vertices, " + std::to_string(nf) + " faces)");
+  h.has_counts = true;
+  h.vertices = Bytes(nv);
+  h.faces = Bytes(nf);
+  const Bytes start = Bytes(in.tellg());
+  h.minimum_size = add_sat(start, add_sat(mul_sat(12, h.vertices), mul_sat(16, h.faces)));
+  const Validation_report r = check_promise(h);
+  if(r.status != OK || k.colors || k.dimensional) return r;
+  const Bytes vertex_bytes = 4 * (3 + (k.homogeneous ? 1 : 0) + (k.normals ? 3 : 0) + (k.textures ? 2 : 0));
+  Bytes at = start + vertex_bytes * h.vertices;
+  in.seekg(std::streamoff(at));
+  for(Bytes f = 0; f < h.faces; ++f)
+  {
+    std::int32_t degree;
+    if(!read_be32(in, degree)) return r;  // truncated: CGAL's reader says so
+    at += 4;
+    if(degree < 0 || mul_sat(4, Bytes(degree)) > h.file_size - at)
+      return too_short(h, "face " + std::to_string(f) + " promises " + std::to_string(degree) + " vertices at byte "
+                          + std::to_string(at - 4));
+    at += 4 * Bytes(degree);
+    in.seekg(std::streamoff(at));
+  }
+  return r;
+}
+
+// ASCII OFF: the counts are text; a number takes at least two bytes with its separator, a
+// vertex three numbers (or its dimension) and a face four. The body is scanned by scan_off().
+inline Validation_report check_ascii_off(std::istream& in, const Off_keyword& k, IO::Mesh_file_header& h)
+{
+  h.format = "OFF";
+  std::vector<std::string> t(k.dimensional ? 4 : 3);
+  for(std::string& s : t)
+  {
+    skip_space_and_comments(in);
+    in >> s;
+  }
+  Bytes dimension = 3, nv = 0, nf = 0;
+  const std::size_t o = k.dimensional ? 1 : 0;
+  if((k.dimensional && !parse_count(t[0], dimension)) || !parse_count(t[o], nv) || !parse_count(t[o + 1], nf))
+    return Validation_report();  // scan_off() names the defect
+  h.has_counts = true;
+  h.vertices = nv;
+  h.faces = nf;
+  const Bytes numbers_per_vertex = dimension + (k.homogeneous ? 1 : 0);
+  h.minimum_size = add_sat(Bytes(in.tellg()), mul_sat(2, add_sat(mul_sat(numbers_per_vertex, nv), mul_sat(4, nf))));
+  if(h.minimum_size != saturated && h.minimum_size > 0) --h.minimum_size;  // the last number needs no separator
+  return check_promise(h);
+}
+
+inline Validation_report check_off(std::istream& in, IO::Mesh_file_header& h)
+{
+  const Off_keyword k = read_off_keyword(in);
+  if(!k.found) { h.format = "OFF"; return Validation_report(); }  // no header: CGAL's reader refuses the file
+  return k.binary ? check_binary_off(in, k, h) : check_ascii_off(in, k, h);
+}
+
+// ---- PLY ------------------------------------------------------------------------------------
+
+struct Ply_property
+{
+  Bytes size = 0;          // bytes of a scalar, or of a list's count
+  Bytes item_size = 0;     // bytes of a list's item; 0 for a scalar
+  Bytes minimum_items = 0; // 3 for the vertex indices of a face, else 0
+};
+
+struct Ply_element
+{
+  std::string name;
+  Bytes count = 0;
+  std::vector<Ply_property> properties;
+};
+
+inline Bytes ply_type_size(const std::string& t)
+{
+  if(t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+  if(t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+  if(t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" || t == "float32") return 4;
+  if(t == "double" || t == "float64") return 8;
+  return 0;
+}
+
+// Reads the header up to end_header; `format` is empty if the header is not one CGAL reads.
+inline Validation_report read_ply_header(std::istream& in, std::string& format, std::vector<Ply_element>& elements)
+{
+  const Validation_report unread;
+  std::string line;
+  if(!std::getline(in, line) || line.compare(0, 3, "ply") != 0) return unread;
+  const Bytes header_limit = 1 << 20;
+  while(std::getline(in, line) && Bytes(in.tellg()) < header_limit)
+  {
+    std::istringstream ls(line);
+    std::string key;
+    ls >> key;
+    if(key == "end_header") return unread;
+    if(key == "format") ls >> format;
+    else if(key == "element")
+    {
+      std::string name, count;
+      ls >> name >> count;
+      elements.push_back(Ply_element());
+      elements.back().name = name;
+      if(!parse_count(count, elements.back().count))
+        return fail(unread, ERROR_MALFORMED_FILE, "the PLY element '" + name + "' has no valid count ('" + count + "')");
+    }
+    else if(key == "property" && !elements.empty())
+    {
+      std::string type, count_type, item_type, name;
+      ls >> type;
+      Ply_property p;
+      if(type == "list")
+      {
+        ls >> count_type >> item_type >> name;
+        p.size = ply_type_size(count_type);
+        p.item_size = ply_type_size(item_type);
+        if(elements.back().name == "face" && (name == "vertex_indices" || name == "vertex_index")) p.minimum_items = 3;
+        if(p.item_size == 0) format.clear();
+      }
+      else p.size = ply_type_size(type);
+      if(p.size == 0) format.clear();
+      elements.back().properties.push_back(p);
+    }
+  }
+  format.clear();  // no end_header within the limit
+  return unread;
+}
+
+template <typename UInt>
+bool read_little_or_big(std::istream& in, Bytes size, bool big, UInt& value)
+{
+  unsigned char b[8];
+  if(!in.read(reinterpret_cast<char*>(b), std::streamsize(size))) return false;
+  value = 0;
+  for(Bytes i = 0; i < size; ++i) value |= UInt(b[big ? size - 1 - i : i]) << (8 * i);
+  return true;
+}
+
+// Each list's item count checked against the bytes left, element by element.
+inline Validation_report check_ply_lists(std::istream& in, bool binary, bool big, const std::vector<Ply_element>& elements,
+                                         const IO::Mesh_file_header& h)
+{
+  const Validation_report ok;
+  for(const Ply_element& e : elements)
+  {
+    bool has_list = false;
+    Bytes fixed = 0;
+    for(const Ply_property& p : e.properties) { has_list = has_list || p.item_size > 0; fixed += p.size; }
+    if(binary && !has_list)
+    {
+      in.seekg(std::streamoff(std::min(h.file_size, add_sat(Bytes(in.tellg()), mul_sat(fixed, e.count)))));
+      continue;
+    }
+    for(Bytes i = 0; i < e.count; ++i)
+      for(const Ply_property& p : e.properties)
+      {
+        Bytes items = 0;
+        if(binary)
+        {
+          if(!read_little_or_big(in, p.size, big, items)) return ok;  // truncated: CGAL's reader says so
+          if(p.item_size == 0) continue;
+        }
+        else
+        {
+          std::string token;
+          if(!(in >> token)) return ok;
+          if(p.item_size == 0) continue;
+          if(!parse_count(token, items)) return ok;  // CGAL's reader refuses the file
+        }
+        const Bytes at = Bytes(in.tellg());
+        const Bytes need = mul_sat(items, binary ? p.item_size : 2);
+        if(need > h.file_size - std::min(at, h.file_size))
+          return too_short(h, "item " + std::to_string(i) + " of the PLY element '" + e.name + "' promises a list of "
+                              + std::to_string(items) + " entries at byte " + std::to_string(at));
+        if(binary) in.seekg(std::streamoff(at + need));
+        else
+          for(std::string skip; items > 0 && in >> skip; --items) {}
+      }
+  }
+  return ok;
+}
+
+inline Validation_report check_ply(std::istream& in, IO::Mesh_file_header& h)
+{
+  std::string format;
+  std::vector<Ply_element> elements;
+  const Validation_report r = read_ply_header(in, format, elements);
+  const bool binary = format == "binary_little_endian" || format == "binary_big_endian";
+  h.format = binary ? "PLY binary" : "PLY ascii";
+  if(r.status != OK || (!binary && format != "ascii")) return r;
+  h.has_counts = true;
+  Bytes minimum = Bytes(in.tellg());
+  for(const Ply_element& e : elements)
+  {
+    if(e.name == "vertex") h.vertices = e.count;
+    if(e.name == "face") h.faces = e.count;
+    Bytes item = 0;
+    for(const Ply_property& p : e.properties)
+      item += binary ? p.size + p.minimum_items * p.item_size : 2 * (1 + p.minimum_items);
+    minimum = add_sat(minimum, mul_sat(item, e.count));
+  }
+  h.minimum_size = binary || minimum == saturated || minimum == 0 ? minimum : minimum - 1;
+  const Validation_report promise = check_promise(h);
+  if(promise.status != OK) return promise;
+  return check_ply_lists(in, binary, format == "binary_big_endian", elements, h);
+}
+
+// ---- STL and OBJ ----------------------------------------------------------------------------
+
+// Binary STL: 80 bytes, a 32-bit facet count, 50 bytes a facet. ASCII STL should start with
+// "solid", but binary files often do too: a file is binary if it has the size of a binary file
+// or a byte that is not text early on.
+inline Validation_report check_stl(std::istream& in, IO::Mesh_file_header& h)
+{
+  std::string head(1024, '\0');
+  in.read(&head[0], std::streamsize(head.size()));
+  head.resize(std::size_t(in.gcount()));
+  Bytes n = 0;
+  if(head.size() >= 84)
+    for(int i = 3; i >= 0; --i) n = (n << 8) | static_cast<unsigned char>(head[std::size_t(80 + i)]);
+  bool text = true;
+  for(char c : head)
+    text = text && (std::isprint(static_cast<unsigned char>(c)) || std::isspace(static_cast<unsigned char>(c)));
+  const bool binary = head.size() >= 84 && (h.file_size == 84 + 50 * n || !text);
+  if(!binary)
+  {
+    h.format = "STL ascii";
+    in.clear();
+    in.seekg(0);
+    for(std::string word; in >> word;) h.faces += word == "facet" ? 1 : 0;
+    h.vertices = h.faces / 2 + 2;
+    return Validation_report();
+  }
+  h.format = "STL binary";
+  h.has_counts = true;
+  h.faces = n;
+  h.vertices = n / 2 + 2;
+  h.minimum_size = 84 + 50 * n;
+  if(h.minimum_size <= h.file_size) return Validation_report();
+  return too_short(h, "the STL binary header promises " + std::to_string(n) + " facets, which take "
+                      + std::to_string(h.minimum_size) + " bytes");
+}
+
+inline Validation_report count_obj(std::istream& in, IO::Mesh_file_header& h)
+{
+  h.format = "OBJ";
+  for(std::string line; std::getline(in, line);)
+  {
+    if(line.size() < 2 || !std::isspace(static_cast<unsigned char>(line[1]))) continue;
+    h.vertices += line[0] == 'v' ? 1 : 0;
+    h.faces += line[0] == 'f' ? 1 : 0;
+  }
+  return Validation_report();
+}
+
+} // namespace internal
+} // namespace Surface_mesh_spherical_parameterization
+} // namespace CGAL
+
+#endif // CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_INTERNAL_MESH_FILE_FORMATS_H
