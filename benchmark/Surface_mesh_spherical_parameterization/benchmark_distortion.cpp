@@ -12,6 +12,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/surface_mesh_spherical_parameterization.h>
+#include "../../examples/Surface_mesh_spherical_parameterization/program_support.h"
 
 #include <boost/program_options.hpp>
 
@@ -31,21 +32,11 @@ namespace po = boost::program_options;
 
 namespace {
 
-std::string fixed(double x, int digits)
+// The vertex count of a mesh file's header, or 0 if it cannot be read (such files are listed anyway).
+std::size_t header_vertices(const std::string& file)
 {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), x >= 1e5 ? "%.2g" : "%.*f", digits, x);
-  return buffer;
-}
-
-// The vertex count of an OFF header, or 0 if it cannot be read (such files are listed anyway).
-std::size_t off_vertices(const std::string& file)
-{
-  std::ifstream in(file);
-  std::string magic;
-  std::size_t v = 0;
-  in >> magic >> v;
-  return in ? v : 0;
+  SMSP::IO::Mesh_file_header header;
+  return SMSP::IO::read_mesh_file_header(file, header).is_valid() ? std::size_t(header.vertices) : 0;
 }
 
 std::string verdict(const SMSP::Parameterization_result& r, double max_seconds)
@@ -72,17 +63,13 @@ int main(int argc, char** argv)
     ("max-seconds", po::value<double>(&max_seconds)->default_value(60), "time limit of each nullspace solve")
     ("max-vertices", po::value<std::size_t>(&max_vertices)->default_value(50000), "skip larger meshes of --shared")
     ("shared", po::value<std::string>(&shared)->default_value(shared), "folder of the development meshes");
-  po::options_description all;
-  all.add(visible).add_options()("files", po::value<std::vector<std::string>>(&files));
-  po::positional_options_description positional;
-  positional.add("files", -1);
   po::variables_map vm;
-  try
+  std::string error;
+  if(!parse_command_line(argc, argv, visible, files, vm, error))
   {
-    po::store(po::command_line_parser(argc, argv).options(all).positional(positional).run(), vm);
-    po::notify(vm);
+    std::cerr << "benchmark_distortion: " << error << "\n";
+    return 1;
   }
-  catch(const std::exception& e) { std::cerr << "benchmark_distortion: " << e.what() << "\n"; return 1; }
   if(vm.count("help")) { std::cout << visible << "\n"; return 0; }
 
   if(files.empty())
@@ -92,7 +79,7 @@ int main(int argc, char** argv)
     {
       std::vector<std::pair<std::size_t, std::string>> sized;
       for(const auto& entry : std::filesystem::directory_iterator(shared, error))
-        if(entry.path().extension() == ".off") sized.emplace_back(off_vertices(entry.path().string()), entry.path().string());
+        if(entry.path().extension() == ".off") sized.emplace_back(header_vertices(entry.path().string()), entry.path().string());
       std::sort(sized.begin(), sized.end());
       for(const auto& s : sized)
         if(s.first <= max_vertices) files.push_back(s.second);

@@ -11,7 +11,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/surface_mesh_spherical_parameterization.h>
-#include "../../examples/Surface_mesh_spherical_parameterization/keep_freed_memory.h"
+#include "../../examples/Surface_mesh_spherical_parameterization/program_support.h"
 
 #include <boost/program_options.hpp>
 
@@ -32,13 +32,6 @@ namespace SMSP = CGAL::Surface_mesh_spherical_parameterization;
 namespace po = boost::program_options;
 
 namespace {
-
-std::string fixed(double x, int digits)
-{
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, x);
-  return buffer;
-}
 
 double peak_megabytes()
 {
@@ -106,19 +99,12 @@ int main(int argc, char** argv)
   options.add_options()("help,h", "print this help")(
     "modes", po::value<std::string>(&modes_list), "optimizers to run: area, isometric (default both)")(
     "max-seconds", po::value<double>(&max_seconds), "time limit of the solve and of each optimization (default 300)")(
-    "shared", po::value<std::string>(&shared), "folder of the development meshes (default ../shared/meshes)")(
-    "files", po::value<std::vector<std::string>>(&files), "meshes");
-  po::positional_options_description positional;
-  positional.add("files", -1);
+    "shared", po::value<std::string>(&shared), "folder of the development meshes (default ../shared/meshes)");
   po::variables_map vm;
-  try
+  std::string error;
+  if(!parse_command_line(argc, argv, options, files, vm, error))
   {
-    po::store(po::command_line_parser(argc, argv).options(options).positional(positional).run(), vm);
-    po::notify(vm);
-  }
-  catch(const std::exception& e)
-  {
-    std::cerr << "benchmark_optimize: " << e.what() << std::endl;
+    std::cerr << "benchmark_optimize: " << error << std::endl;
     return 1;
   }
   if(vm.count("help")) { std::cout << options << std::endl; return 0; }

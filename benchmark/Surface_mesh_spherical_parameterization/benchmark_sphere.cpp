@@ -19,7 +19,7 @@
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/surface_mesh_spherical_parameterization.h>
-#include "../../examples/Surface_mesh_spherical_parameterization/keep_freed_memory.h"
+#include "../../examples/Surface_mesh_spherical_parameterization/program_support.h"
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
@@ -60,10 +60,9 @@ double since(std::chrono::steady_clock::time_point t)
 
 SMSP::Weight_type parse_weights(const std::string& name)
 {
-  for(SMSP::Weight_type w : {SMSP::Weight_type::TUTTE, SMSP::Weight_type::COTANGENT, SMSP::Weight_type::INVERSE_LENGTH,
-                             SMSP::Weight_type::AUTHALIC})
-    if(name == SMSP::weight_type_name(w)) return w;
-  throw std::runtime_error("unknown weights " + name);
+  SMSP::Weight_type w;
+  if(!weight_type_from_name(name, w)) throw std::runtime_error("unknown weights " + name);
+  return w;
 }
 
 typedef CGAL::Eigen_sparse_matrix<double>::EigenType Sparse;
@@ -157,7 +156,9 @@ json run_child(const std::string& self, const std::string& file, const std::stri
   char buffer[4096];
   while(pipe && fgets(buffer, sizeof(buffer), pipe)) out += buffer;
   const int status = pipe ? pclose(pipe) : -1;
-  const std::size_t brace = out.rfind("{\"");
+  // The row is the last line of the output that starts with a brace.
+  std::size_t brace = out.rfind("\n{\"");
+  brace = brace != std::string::npos ? brace + 1 : (out.compare(0, 2, "{\"") == 0 ? 0 : std::string::npos);
   if(status != 0 || brace == std::string::npos)
     return {{"mesh", file}, {"weights", weights}, {"solver", solver}, {"backend", backend},
             {"verdict", "child process failed (status " + std::to_string(status) + ")"}};
@@ -253,12 +254,10 @@ int main(int argc, char** argv)
     ("single", po::value<std::string>(&single_file), "run one mesh in this process (used internally)")
     ("profile", po::bool_switch(&profile), "after the table, per run and per level: factorizations, back-solves, "
      "sweeps, Newton steps, seconds, the residual after each Newton step")
-    ("files", po::value<std::vector<std::string>>(&files), "meshes");
-  po::positional_options_description positional;
-  positional.add("files", -1);
+;
   po::variables_map vm;
-  try { po::store(po::command_line_parser(argc, argv).options(options).positional(positional).run(), vm); po::notify(vm); }
-  catch(const std::exception& e) { std::cerr << e.what() << std::endl; return EXIT_FAILURE; }
+  std::string error;
+  if(!parse_command_line(argc, argv, options, files, vm, error)) { std::cerr << error << std::endl; return EXIT_FAILURE; }
   if(vm.count("help")) { std::cout << options << std::endl; return EXIT_SUCCESS; }
   if(!single_file.empty()) return single(single_file, weights_list, solver, backends_list, inverse_iterations, max_seconds);
 

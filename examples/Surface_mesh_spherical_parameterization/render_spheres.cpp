@@ -19,6 +19,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/surface_mesh_spherical_parameterization.h>
+#include "program_support.h"
 
 #include <Eigen/Dense>
 #include <boost/program_options.hpp>
@@ -182,17 +183,13 @@ int main(int argc, char** argv)
     ("view", po::value<std::string>(&view)->default_value("30,15"), "camera azimuth,elevation in degrees")
     ("max-seconds", po::value<double>(&max_seconds)->default_value(60), "time limit of each nullspace solve")
     ("output,o", po::value<std::string>(&output)->default_value("render.png"), "the PNG file to write");
-  po::options_description all;
-  all.add(visible).add_options()("files", po::value<std::vector<std::string>>(&files));
-  po::positional_options_description positional;
-  positional.add("files", -1);
   po::variables_map vm;
-  try
+  std::string error;
+  if(!parse_command_line(argc, argv, visible, files, vm, error))
   {
-    po::store(po::command_line_parser(argc, argv).options(all).positional(positional).run(), vm);
-    po::notify(vm);
+    std::cerr << "render_spheres: bad command line: " << error << "\n";
+    return 1;
   }
-  catch(const std::exception& e) { std::cerr << "render_spheres: bad command line: " << e.what() << "\n"; return 1; }
   if(vm.count("help")) { std::cout << visible << "\n"; return 0; }
   if(files.size() != 1) { std::cerr << "render_spheres: expected one MESH (see --help)\n"; return 1; }
   if(size < 8 || size > 4096) { std::cerr << "render_spheres: --panel-size must be in [8, 4096]\n"; return 1; }
@@ -220,9 +217,7 @@ int main(int argc, char** argv)
     // "area" and "isometric": the Tutte map, then that distortion optimizer.
     const bool area = name == "area", isometric = name == "isometric";
     bool known = np_method != SMSP::Method::NULLSPACE || area || isometric;
-    for(SMSP::Weight_type w : {SMSP::Weight_type::TUTTE, SMSP::Weight_type::COTANGENT, SMSP::Weight_type::INVERSE_LENGTH,
-                               SMSP::Weight_type::AUTHALIC})
-      if(name == SMSP::weight_type_name(w)) { weights = w; known = true; }
+    known = weight_type_from_name(name, weights) || known;
     if(!known) { std::cerr << "render_spheres: unknown method '" << name << "' (see --help)\n"; return 1; }
     auto spm = mesh.add_property_map<V, K::Point_3>("v:smsp_sphere", K::Point_3(0, 0, 1)).first;
     const auto np = SMSP::weight_type(weights, SMSP::method(np_method)).maximum_running_time(max_seconds);

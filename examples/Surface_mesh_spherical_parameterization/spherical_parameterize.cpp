@@ -12,7 +12,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/surface_mesh_spherical_parameterization.h>
-#include "keep_freed_memory.h"
+#include "program_support.h"
 
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
@@ -426,11 +426,8 @@ bool read_list(const std::string& file, std::vector<std::string>& names)
 // Names to the enumerators; the reason of a wrong name, or empty.
 std::string check_names(Settings& s)
 {
-  if(s.weights_name == "tutte") s.weights = SMSP::Weight_type::TUTTE;
-  else if(s.weights_name == "cotangent") s.weights = SMSP::Weight_type::COTANGENT;
-  else if(s.weights_name == "inverse-length") s.weights = SMSP::Weight_type::INVERSE_LENGTH;
-  else if(s.weights_name == "authalic") s.weights = SMSP::Weight_type::AUTHALIC;
-  else return "unknown weights '" + s.weights_name + "' (tutte, cotangent, inverse-length, authalic)";
+  if(!weight_type_from_name(s.weights_name, s.weights))
+    return "unknown weights '" + s.weights_name + "' (tutte, cotangent, inverse-length, authalic)";
   if(s.optimize_name != "area" && s.optimize_name != "isometric" && s.optimize_name != "none")
     return "unknown optimization '" + s.optimize_name + "' (area, isometric, none)";
   if(s.solver_name != "multilevel" && s.solver_name != "relaxation-newton")
@@ -504,19 +501,9 @@ int run(int argc, char** argv)
      "memory limit in MB (0: none): a mesh whose estimate exceeds it is refused before it is read, and an "
      "allocation past it ends the run with a message")
     ("quiet,q", po::bool_switch(&settings.quiet), "no progress output");
-  po::options_description hidden;
-  hidden.add_options()("files", po::value<std::vector<std::string>>(&files));
-  po::options_description all;
-  all.add(visible).add(hidden);
-  po::positional_options_description positional;
-  positional.add("files", -1);
   po::variables_map vm;
-  try
-  {
-    po::store(po::command_line_parser(argc, argv).options(all).positional(positional).run(), vm);
-    po::notify(vm);
-  }
-  catch(const std::exception& e) { return fail(std::string("bad command line: ") + e.what() + " (see --help)"); }
+  std::string error;
+  if(!parse_command_line(argc, argv, visible, files, vm, error)) return fail("bad command line: " + error + " (see --help)");
   if(vm.count("help")) { std::cout << visible << std::endl; return EXIT_SUCCESS; }
   const bool batch = !output_dir.empty();
   if(!batch && files.size() != 2) return fail("expected two files, INPUT and OUTPUT, or --output-dir (see --help)");

@@ -1,4 +1,5 @@
 # Runs doxygen on the package's Doxyfile with the output in OUT; fails on any warning.
+file(REMOVE_RECURSE ${OUT}/html)  # no pages of an earlier run
 file(MAKE_DIRECTORY ${OUT})
 file(READ ${DOC_DIR}/Doxyfile config)
 file(WRITE ${OUT}/Doxyfile "${config}\nOUTPUT_DIRECTORY = ${OUT}\n")

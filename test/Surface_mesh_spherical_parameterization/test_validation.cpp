@@ -74,7 +74,7 @@ int main()
     expect_file(scratch("garbage.off", "OFF\n3 1 0\n0 0 zero\n1 0 0\n0 1 0\n3 0 1 2\n"), SMSP::ERROR_MALFORMED_FILE,
                 "not a number");
     expect_file(scratch("short.off", "OFF\n3 1 0\n0 0 zero\n"), SMSP::ERROR_FILE_TOO_SHORT,
-                "the OFF header promises 3 vertices and 1 faces, which take at least 35 bytes; the file has 20 bytes");
+                "the OFF header promises 3 vertices and 1 faces, which take at least 34 bytes; the file has 19 bytes");
     expect_file(scratch("unknown.xyz", "1 2 3\n"), SMSP::ERROR_MALFORMED_FILE, "unsupported");
 
     std::vector<std::string> flipped = lines;

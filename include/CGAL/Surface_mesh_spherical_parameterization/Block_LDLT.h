@@ -129,7 +129,11 @@ public:
   {
     const Index nb = static_cast<Index>(m_first.size());
     const Index ns = static_cast<Index>(m_supernode_start.size()) - 1;
-    Eigen::VectorXd c(2 * Eigen::Index(nb)), below;
+    // `below` is allocated once, at its largest: Eigen's resize() frees the old storage before it
+    // allocates the new one, and a std::bad_alloc in between left a pointer that was freed again.
+    Index most_below = 0;
+    for(Index S = 0; S < ns; ++S) most_below = (std::max)(most_below, rows_below(S));
+    Eigen::VectorXd c(2 * Eigen::Index(nb)), below(2 * Eigen::Index(most_below));
     for(Index k = 0; k < nb; ++k)
     {
       const Index J = m_old_block[k];
@@ -142,7 +146,7 @@ public:
       const Index w = width(S), r = rows_below(S);
       auto x = c.segment(2 * Eigen::Index(m_supernode_start[S]), 2 * w);
       if(w > 1) L.topRows(2 * w).triangularView<Eigen::UnitLower>().solveInPlace(x);
-      below.noalias() = L.bottomRows(2 * r) * x;
+      below.head(2 * r).noalias() = L.bottomRows(2 * r) * x;
       for(Index k = 0; k < r; ++k) c.segment<2>(2 * Eigen::Index(below_row(S, k))) -= below.segment<2>(2 * k);
     }
     for(Index j = 0; j < nb; ++j) c.segment<2>(2 * j) = m_pivot_inverse[j] * c.segment<2>(2 * j);
@@ -151,9 +155,8 @@ public:
       const Panel L = panel(S);
       const Index w = width(S), r = rows_below(S);
       auto x = c.segment(2 * Eigen::Index(m_supernode_start[S]), 2 * w);
-      below.resize(2 * r);
       for(Index k = 0; k < r; ++k) below.segment<2>(2 * k) = c.segment<2>(2 * Eigen::Index(below_row(S, k)));
-      x.noalias() -= L.bottomRows(2 * r).transpose() * below;
+      x.noalias() -= L.bottomRows(2 * r).transpose() * below.head(2 * r);
       if(w > 1) L.topRows(2 * w).triangularView<Eigen::UnitLower>().transpose().solveInPlace(x);
     }
     Eigen::VectorXd x(b.size());

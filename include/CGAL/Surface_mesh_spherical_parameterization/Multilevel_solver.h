@@ -151,15 +151,9 @@ public:
   template <typename TriangleMesh, typename VertexIndexMap, typename EdgeWeightMap, typename VertexSphereMap>
   Solver_report solve(const TriangleMesh& tm, VertexIndexMap vim, EdgeWeightMap wm, VertexSphereMap spm)
   {
-    typedef typename boost::property_traits<VertexSphereMap>::value_type Point;
     internal::Positions x;
     Solver_report r = solve_rings(internal::counterclockwise_rings(tm, vim, wm), x);
-    if(x.size() == num_vertices(tm))
-      for(auto v : vertices(tm))
-      {
-        const Eigen::Vector3d& p = x[get(vim, v)];
-        put(spm, v, Point(p[0], p[1], p[2]));
-      }
+    if(x.size() == num_vertices(tm)) internal::write_positions(tm, vim, x, spm);
     return r;
   }
 
@@ -447,22 +441,10 @@ private:
     internal::Positions y = x;
     double res = newton_level(internal::blend_weights(target, t0), y, m_level_tolerance, level, r, stop);
     if(res > m_level_tolerance) return internal::residual(target, x);
-    double t = t0, dt = (1 - t0) / 4;
-    while(t < 1 && dt > 1. / 4096 && !stop(r, res))
-    {
-      const double next = (std::min)(1., t + dt);
-      internal::Positions z = y;
+    const double t = internal::follow_weight_path(t0, (1 - t0) / 4, y, [&](double next, internal::Positions& z) {
       const double tolerance = next == 1 ? m_options.tolerance : m_level_tolerance;
-      const double rz = newton_level(internal::blend_weights(target, next), z, tolerance, level, r, stop);
-      if(rz <= tolerance)
-      {
-        y.swap(z);
-        t = next;
-        dt *= 2;
-      }
-      else
-        dt *= 0.5;
-    }
+      return newton_level(internal::blend_weights(target, next), z, tolerance, level, r, stop) <= tolerance;
+    }, [&] { return stop(r, res); });
     if(t == 1) x.swap(y);
     return internal::residual(target, x);
   }

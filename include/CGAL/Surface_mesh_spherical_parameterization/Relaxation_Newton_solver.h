@@ -91,20 +91,10 @@ public:
   template <typename TriangleMesh, typename VertexIndexMap, typename EdgeWeightMap, typename VertexSphereMap>
   Solver_report solve(const TriangleMesh& tm, VertexIndexMap vim, EdgeWeightMap wm, VertexSphereMap spm)
   {
-    typedef typename boost::property_traits<VertexSphereMap>::value_type Point;
     const internal::Spherical_system s = internal::make_spherical_system(tm, vim, wm);
-    internal::Positions x(s.n);
-    for(auto v : vertices(tm))
-    {
-      const Point& p = get(spm, v);
-      x[get(vim, v)] = Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-    }
+    internal::Positions x = internal::read_positions(tm, vim, spm);
     Solver_report r = solve_system(s, x);
-    for(auto v : vertices(tm))
-    {
-      const Eigen::Vector3d& p = x[get(vim, v)];
-      put(spm, v, Point(p[0], p[1], p[2]));
-    }
+    internal::write_positions(tm, vim, x, spm);
     return r;
   }
 
@@ -135,22 +125,11 @@ private:
       const internal::Spherical_system u = internal::blend_weights(s, 0.);
       if(relax_then_newton(u, y, r) <= m_options.tolerance && internal::all_faces_positive(u, y))
       {
-        double t = 0, dt = 0.25;
-        while(t < 1 && dt > 1. / 4096 && !must_stop(r, res))
-        {
-          const double next_t = (std::min)(1., t + dt);
-          const internal::Spherical_system st = internal::blend_weights(s, next_t);
-          internal::Positions z = y;
+        const double t = internal::follow_weight_path(0., 0.25, y, [&](double next, internal::Positions& z) {
+          const internal::Spherical_system st = internal::blend_weights(s, next);
           double rz = internal::residual(st, z);
-          if(newton(st, z, rz, true, r) && rz <= m_options.tolerance)
-          {
-            y.swap(z);
-            t = next_t;
-            dt *= 2;
-          }
-          else
-            dt *= 0.5;
-        }
+          return newton(st, z, rz, true, r) && rz <= m_options.tolerance;
+        }, [&] { return must_stop(r, res); });
         // Where the path could not be followed to the end, relax from its last valid point.
         const double ry = t == 1 || r.cancelled ? internal::residual(s, y) : relax_then_newton(s, y, r);
         if(ry <= m_options.tolerance && internal::all_faces_positive(s, y))

@@ -118,11 +118,7 @@ public:
     }
     if(2 * internal::non_positive_faces(s, x) > s.faces.size())
       for(auto& p : x) p[2] = -p[2];
-    for(auto v : vertices(tm))
-    {
-      const Eigen::Vector3d& p = x[get(vim, v)];
-      put(spm, v, Point(p[0], p[1], p[2]));
-    }
+    internal::write_positions(tm, vim, x, spm);
     return OK;
   }
 

@@ -124,12 +124,7 @@ public:
     const internal::Face_adjacency adjacency(s);
     if(!adjacency.closed || s.faces.empty())
       return fail("the mesh is not a closed triangle mesh (see validate_triangle_mesh())");
-    internal::Positions pos(s.n);
-    for(auto v : vertices(tm))
-    {
-      const auto& p = get(vpm, v);
-      pos[get(vim, v)] = Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-    }
+    internal::Positions pos = internal::read_positions(tm, vim, vpm);
 
     std::vector<char> on_cut(s.n, 0);
     if(m_cut.empty())

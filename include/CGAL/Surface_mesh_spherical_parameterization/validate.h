@@ -84,41 +84,32 @@ inline std::string genus_detail(long chi)
          + std::to_string(chi) + ")";
 }
 
-} // namespace internal
-
-/// \ingroup PkgSphericalParameterizationValidation
-/// \brief checks that a polygon soup describes a closed, connected, manifold, consistently
-/// oriented, genus-0 triangle mesh with finite coordinates and no zero-area face.
-///
-/// This is the check to run on data read from a file, because a halfedge data structure
-/// cannot represent most defects (non-manifold edges, inconsistent orientation).
-/// Checks run in the order of the enumerators of <code>#Error_code</code>; the first that fails is reported.
-///
-/// \tparam PointRange a random access range of points with `x()`, `y()`, `z()`
-/// \tparam PolygonRange a random access range of ranges of vertex indices
-template <typename PointRange, typename PolygonRange>
-Validation_report validate_polygon_soup(const PointRange& points, const PolygonRange& polygons)
+// The steps of validate_polygon_soup(), in the order of the error codes: each returns false
+// with the first defect written into `r`.
+inline bool failed(Validation_report& r, Error_code c, const std::string& detail)
 {
-  Validation_report r;
-  const std::size_t nv = points.size();
-  r.vertices = nv;
-  r.faces = polygons.size();
-  if(nv == 0 || polygons.empty())
-    return internal::fail(r, ERROR_EMPTY_MESH, std::to_string(nv) + " vertices and "
-                             + std::to_string(polygons.size()) + " faces");
+  r = fail(r, c, detail);
+  return false;
+}
 
+// Finite coordinates; faces of three distinct, existing vertices, copied into `tri`.
+template <typename PointRange, typename PolygonRange>
+bool soup_triangles(const PointRange& points, const PolygonRange& polygons, std::vector<std::array<std::size_t, 3>>& tri,
+                    Validation_report& r)
+{
+  const std::size_t nv = points.size();
   for(std::size_t i = 0; i < nv; ++i)
-    if(!internal::is_finite_point(points[i]))
-      return internal::fail(r, ERROR_NON_FINITE_COORDINATE, "vertex " + std::to_string(i));
+    if(!is_finite_point(points[i]))
+      return failed(r, ERROR_NON_FINITE_COORDINATE, "vertex " + std::to_string(i));
 
   std::size_t non_triangles = 0, first_non_triangle = 0, first_size = 0;
   for(std::size_t f = 0; f < polygons.size(); ++f)
   {
     for(auto v : polygons[f])
       if(static_cast<std::size_t>(v) >= nv)
-        return internal::fail(r, ERROR_INDEX_OUT_OF_RANGE,
-                              "face " + std::to_string(f) + " uses vertex " + std::to_string(v)
-                              + " but there are " + std::to_string(nv) + " vertices");
+        return failed(r, ERROR_INDEX_OUT_OF_RANGE,
+                      "face " + std::to_string(f) + " uses vertex " + std::to_string(v)
+                      + " but there are " + std::to_string(nv) + " vertices");
     if(polygons[f].size() != 3 && non_triangles++ == 0)
     {
       first_non_triangle = f;
@@ -126,20 +117,29 @@ Validation_report validate_polygon_soup(const PointRange& points, const PolygonR
     }
   }
   if(non_triangles > 0)
-    return internal::fail(r, ERROR_NOT_TRIANGLE_MESH,
-                          std::to_string(non_triangles) + " of " + std::to_string(polygons.size())
-                          + " faces are not triangles (face " + std::to_string(first_non_triangle)
-                          + " has " + std::to_string(first_size) + " vertices)");
+    return failed(r, ERROR_NOT_TRIANGLE_MESH,
+                  std::to_string(non_triangles) + " of " + std::to_string(polygons.size())
+                  + " faces are not triangles (face " + std::to_string(first_non_triangle)
+                  + " has " + std::to_string(first_size) + " vertices)");
 
-  std::vector<std::array<std::size_t, 3>> tri(polygons.size());
+  tri.assign(polygons.size(), std::array<std::size_t, 3>());
   for(std::size_t f = 0; f < polygons.size(); ++f)
   {
     std::size_t k = 0;
     for(auto v : polygons[f]) tri[f][k++] = static_cast<std::size_t>(v);
     if(tri[f][0] == tri[f][1] || tri[f][1] == tri[f][2] || tri[f][2] == tri[f][0])
-      return internal::fail(r, ERROR_REPEATED_VERTEX_IN_FACE, "face " + std::to_string(f));
+      return failed(r, ERROR_REPEATED_VERTEX_IN_FACE, "face " + std::to_string(f));
   }
 
+  return true;
+}
+
+// Every edge has two faces that traverse it in opposite directions.
+template <typename PointRange>
+bool closed_oriented_edges(const PointRange& points, const std::vector<std::array<std::size_t, 3>>& tri,
+                           Validation_report& r)
+{
+  const std::size_t nv = points.size();
   // Directed half-edges sorted by undirected edge: (min, max, forward?, face).
   std::vector<std::tuple<std::size_t, std::size_t, bool, std::size_t>> hes;
   hes.reserve(3 * tri.size());
@@ -173,8 +173,8 @@ Validation_report validate_polygon_soup(const PointRange& points, const PolygonR
   }
   r.edges = n_edges;
   if(non_manifold > 0)
-    return internal::fail(r, ERROR_NON_MANIFOLD_EDGE, std::to_string(non_manifold)
-                          + " non-manifold edge(s); " + first_non_manifold);
+    return failed(r, ERROR_NON_MANIFOLD_EDGE, std::to_string(non_manifold)
+                  + " non-manifold edge(s); " + first_non_manifold);
   if(boundary > 0)
   {
     // Tell an unwelded soup (STL style) apart from a mesh with holes.
@@ -193,12 +193,18 @@ Validation_report validate_polygon_soup(const PointRange& points, const PolygonR
     if(duplicates > 0)
       detail += "; " + std::to_string(duplicates) + " vertices repeat the position of another"
                 + (boundary == n_edges ? " (an unwelded triangle soup: merge duplicate vertices)" : "");
-    return internal::fail(r, ERROR_BOUNDARY, detail);
+    return failed(r, ERROR_BOUNDARY, detail);
   }
   if(misoriented > 0)
-    return internal::fail(r, ERROR_INCONSISTENT_ORIENTATION, std::to_string(misoriented)
-                          + " edge(s) with conflicting orientation; " + first_misoriented);
+    return failed(r, ERROR_INCONSISTENT_ORIENTATION, std::to_string(misoriented)
+                  + " edge(s) with conflicting orientation; " + first_misoriented);
 
+  return true;
+}
+
+// Every vertex is used, and its faces form one fan.
+inline bool manifold_vertices(std::size_t nv, const std::vector<std::array<std::size_t, 3>>& tri, Validation_report& r)
+{
   // Vertex links: in a closed, edge-manifold, oriented mesh the corner (a, b, c) at `a`
   // contributes the link edge b -> c; the link of a manifold vertex is one cycle.
   std::vector<std::size_t> first(nv + 1, 0);
@@ -208,8 +214,8 @@ Validation_report validate_polygon_soup(const PointRange& points, const PolygonR
   for(std::size_t v = 0; v < nv; ++v)
     if(first[v] == first[v + 1] && isolated++ == 0) first_isolated = v;
   if(isolated > 0)
-    return internal::fail(r, ERROR_ISOLATED_VERTEX, std::to_string(isolated)
-                          + " unreferenced vertices (first: vertex " + std::to_string(first_isolated) + ")");
+    return failed(r, ERROR_ISOLATED_VERTEX, std::to_string(isolated)
+                  + " unreferenced vertices (first: vertex " + std::to_string(first_isolated) + ")");
   std::vector<std::pair<std::size_t, std::size_t>> link(first[nv]);
   {
     std::vector<std::size_t> fill(first.begin(), first.end() - 1);
@@ -239,31 +245,71 @@ Validation_report validate_polygon_soup(const PointRange& points, const PolygonR
     if(fans > 1 && pinched++ == 0) { first_pinched = v; first_fans = fans; }
   }
   if(pinched > 0)
-    return internal::fail(r, ERROR_NON_MANIFOLD_VERTEX, std::to_string(pinched)
-                          + " non-manifold vertex(es); vertex " + std::to_string(first_pinched)
-                          + " has " + std::to_string(first_fans) + " fans of faces");
+    return failed(r, ERROR_NON_MANIFOLD_VERTEX, std::to_string(pinched)
+                  + " non-manifold vertex(es); vertex " + std::to_string(first_pinched)
+                  + " has " + std::to_string(first_fans) + " fans of faces");
 
-  internal::Union_find uf(nv);
+  return true;
+}
+
+inline bool connected_genus_0(std::size_t nv, const std::vector<std::array<std::size_t, 3>>& tri, Validation_report& r)
+{
+  Union_find uf(nv);
   for(const auto& t : tri) { uf.unite(t[0], t[1]); uf.unite(t[1], t[2]); }
   std::size_t components = 0;
   for(std::size_t v = 0; v < nv; ++v) if(uf.find(v) == v) ++components;
   if(components > 1)
-    return internal::fail(r, ERROR_MULTIPLE_COMPONENTS, std::to_string(components) + " components");
+    return failed(r, ERROR_MULTIPLE_COMPONENTS, std::to_string(components) + " components");
 
-  const long chi = long(nv) - long(n_edges) + long(tri.size());
+  const long chi = long(nv) - long(r.edges) + long(tri.size());
   r.genus = (2 - chi) / 2;
   if(chi != 2)
-    return internal::fail(r, ERROR_GENUS, internal::genus_detail(chi));
+    return failed(r, ERROR_GENUS, genus_detail(chi));
 
+  return true;
+}
+
+template <typename PointRange>
+bool no_degenerate_face(const PointRange& points, const std::vector<std::array<std::size_t, 3>>& tri,
+                        Validation_report& r)
+{
   std::size_t degenerate = 0, first_degenerate = 0;
   for(std::size_t f = 0; f < tri.size(); ++f)
-    if(internal::is_degenerate_triangle(points[tri[f][0]], points[tri[f][1]], points[tri[f][2]])
+    if(is_degenerate_triangle(points[tri[f][0]], points[tri[f][1]], points[tri[f][2]])
        && degenerate++ == 0)
       first_degenerate = f;
   if(degenerate > 0)
-    return internal::fail(r, ERROR_DEGENERATE_FACE, std::to_string(degenerate)
-                          + " face(s) with collinear corners (first: face " + std::to_string(first_degenerate) + ")");
-  r.message = get_error_message(OK);
+    return failed(r, ERROR_DEGENERATE_FACE, std::to_string(degenerate)
+                  + " face(s) with collinear corners (first: face " + std::to_string(first_degenerate) + ")");
+  return true;
+}
+
+} // namespace internal
+
+/// \ingroup PkgSphericalParameterizationValidation
+/// \brief checks that a polygon soup describes a closed, connected, manifold, consistently
+/// oriented, genus-0 triangle mesh with finite coordinates and no zero-area face.
+///
+/// This is the check to run on data read from a file, because a halfedge data structure
+/// cannot represent most defects (non-manifold edges, inconsistent orientation).
+/// Checks run in the order of the enumerators of <code>#Error_code</code>; the first that fails is reported.
+///
+/// \tparam PointRange a random access range of points with `x()`, `y()`, `z()`
+/// \tparam PolygonRange a random access range of ranges of vertex indices
+template <typename PointRange, typename PolygonRange>
+Validation_report validate_polygon_soup(const PointRange& points, const PolygonRange& polygons)
+{
+  Validation_report r;
+  r.vertices = points.size();
+  r.faces = polygons.size();
+  if(points.size() == 0 || polygons.empty())
+    return internal::fail(r, ERROR_EMPTY_MESH, std::to_string(points.size()) + " vertices and "
+                             + std::to_string(polygons.size()) + " faces");
+  std::vector<std::array<std::size_t, 3>> tri;
+  if(internal::soup_triangles(points, polygons, tri, r) && internal::closed_oriented_edges(points, tri, r)
+     && internal::manifold_vertices(points.size(), tri, r) && internal::connected_genus_0(points.size(), tri, r)
+     && internal::no_degenerate_face(points, tri, r))
+    r.message = get_error_message(OK);
   return r;
 }
 

@@ -210,6 +210,63 @@ inline bool is_positive(const Eigen::Vector3d& a, const Eigen::Vector3d& b, cons
                            to_point(b), to_point(c)) == CGAL::POSITIVE;
 }
 
+// A point property map (sphere or mesh) as positions indexed by `vim`, and positions back into a
+// sphere map.
+template <typename TriangleMesh, typename VertexIndexMap, typename PointMap>
+Positions read_positions(const TriangleMesh& tm, VertexIndexMap vim, PointMap pm)
+{
+  Positions x(num_vertices(tm));
+  for(auto v : vertices(tm))
+  {
+    const auto& p = get(pm, v);
+    x[get(vim, v)] = Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+  return x;
+}
+
+template <typename TriangleMesh, typename VertexIndexMap, typename VertexSphereMap>
+void write_positions(const TriangleMesh& tm, VertexIndexMap vim, const Positions& x, VertexSphereMap spm)
+{
+  typedef typename boost::property_traits<VertexSphereMap>::value_type Point;
+  for(auto v : vertices(tm))
+  {
+    const Eigen::Vector3d& p = x[get(vim, v)];
+    put(spm, v, Point(p[0], p[1], p[2]));
+  }
+}
+
+// Follows a solution along the weights from the blend t to 1 (a weight homotopy): each step
+// solves the blend t + dt from the last solution, `solve(t + dt, z)`; dt doubles after a
+// success and halves after a failure, down to 1/4096. Returns the blend reached, whose
+// solution `y` holds.
+template <typename Solve, typename Stop>
+double follow_weight_path(double t, double dt, Positions& y, Solve solve, Stop must_stop)
+{
+  while(t < 1 && dt > 1. / 4096 && !must_stop())
+  {
+    const double next = (std::min)(1., t + dt);
+    Positions z = y;
+    if(solve(next, z))
+    {
+      y.swap(z);
+      t = next;
+      dt *= 2;
+    }
+    else
+      dt *= 0.5;
+  }
+  return t;
+}
+
+// Exact test that every face of `faces` is positively oriented around the origin; stops at the
+// first that is not (most trial steps of the line searches that fail it turn faces over).
+inline bool all_faces_positive(const std::vector<std::array<std::size_t, 3>>& faces, const Positions& x)
+{
+  for(const auto& f : faces)
+    if(!is_positive(x[f[0]], x[f[1]], x[f[2]])) return false;
+  return true;
+}
+
 // Exact number of faces that are not positively oriented around the origin.
 inline std::size_t non_positive_faces(const Spherical_system& s, const Positions& x)
 {
@@ -219,14 +276,7 @@ inline std::size_t non_positive_faces(const Spherical_system& s, const Positions
   return bad;
 }
 
-// Exact test that every face is positively oriented around the origin; stops at the first
-// that is not (most trial steps of the line searches that fail it turn faces over).
-inline bool all_faces_positive(const Spherical_system& s, const Positions& x)
-{
-  for(const auto& f : s.faces)
-    if(!is_positive(x[f[0]], x[f[1]], x[f[2]])) return false;
-  return true;
-}
+inline bool all_faces_positive(const Spherical_system& s, const Positions& x) { return all_faces_positive(s.faces, x); }
 
 // A map that may replace a valid iterate: every face positive (exact test), not collapsed.
 inline bool untangled_uncollapsed(const Spherical_system& s, const Positions& x)

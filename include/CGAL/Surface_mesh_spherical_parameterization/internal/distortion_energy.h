@@ -213,13 +213,6 @@ inline bool is_positive_fast(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
   return is_positive(a, b, c);
 }
 
-inline bool all_faces_positive(const std::vector<std::array<std::size_t, 3>>& faces, const Positions& x)
-{
-  for(const auto& f : faces)
-    if(!is_positive(x[f[0]], x[f[1]], x[f[2]])) return false;
-  return true;
-}
-
 // The distance h from the origin to the plane of the chord triangle (a, b, c), near 1 for a
 // small face and 0 when the spherical triangle opens to a hemisphere, and its gradient. The
 // chord-triangle energies do not see that limit (the chord triangle keeps its area), so a

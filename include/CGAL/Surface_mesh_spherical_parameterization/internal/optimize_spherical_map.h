@@ -116,11 +116,7 @@ Optimization_report optimize_spherical_map(const TriangleMesh& tm, VertexIndexMa
   }
   std::vector<Point> before;
   for(auto v : vertices(tm)) before.push_back(get(spm, v));
-  for(auto v : vertices(tm))
-  {
-    const Eigen::Vector3d& p = x[get(vim, v)];
-    put(spm, v, Point(p[0], p[1], p[2]));
-  }
+  write_positions(tm, vim, x, spm);
   if(!certify_spherical_embedding(tm, spm).is_bijective)  // every accepted iterate was tested; checked again
   {
     std::size_t k = 0;

@@ -86,12 +86,7 @@ Result run_baseline(Method method, const Initializer& init, const TriangleMesh& 
 
   // No solve: the report gives how far the map is from a solution of the 4n equations.
   const Spherical_system s = make_spherical_system(tm, vim, wm);
-  Positions x(s.n);
-  for(auto v : vertices(tm))
-  {
-    const auto& p = get(spm, v);
-    x[get(vim, v)] = Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  }
+  const Positions x = read_positions(tm, vim, spm);
   r.solver.status = OK;
   r.solver.residual = residual(s, x);
   r.solver.min_alpha = s.n > 0 ? alpha(s, x, 0) : 0;

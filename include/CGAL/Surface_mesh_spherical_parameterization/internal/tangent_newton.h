@@ -63,10 +63,6 @@ public:
   template <typename MustStop>
   Outcome step(const Spherical_system& s, Positions& x, double& res, bool keep_positive, MustStop must_stop)
   {
-    const std::size_t n = s.n;
-    std::vector<Eigen::Vector3d> t1, t2;
-    const std::size_t a = 0;
-    const std::size_t b = tangent_bases(x, a, t1, t2);
     // Levenberg-Marquardt: if the plain Newton step (shift 0) fails to factor or to descend
     // within a few halvings, the same system is solved again with a growing shift * d_i I_2
     // on the diagonal, which shortens the step and turns it toward the gradient.
@@ -75,31 +71,15 @@ public:
     // even for the shortest step of one shift are frozen (their unknowns and equations
     // dropped) for the next shifts, so that the rest of the mesh still moves; with refreezing,
     // those that turned over at step length 1/8, and the shift is solved again first.
-    std::vector<long> id1(n), id2(n);
-    std::vector<char> frozen(n, 0);
-    const long m = long(2 * n);  // every component keeps its row (see assemble())
-    Vector B(m), D(m);
-    Positions trial(n), best_trial(n);
-    Positions rest;
-    auto make_trial = [&](double t, const Eigen::Vector3d& boost) {
-      if(m_mobius_steps)
-      {
-        boost_trial(x, boost, rest, t, trial);
-        return;
-      }
-      for(std::size_t i = 0; i < n; ++i)
-      {
-        Eigen::Vector3d y = x[i];
-        if(id1[i] >= 0) y += t * D[id1[i]] * t1[i];
-        if(id2[i] >= 0) y += t * D[id2[i]] * t2[i];
-        trial[i] = y.normalized();
-      }
-    };
+    Step_workspace w(s.n);
+    w.a = 0;
+    w.b = tangent_bases(x, w.a, w.t1, w.t2);
     const double merit = residual_norms(s, x).second;
     // Where the equations left out by the gauge hold most of the merit, the pinned step
     // cannot lower it (see correct_gauge()): the step of the whole system is taken instead.
-    const Eigen::Vector3d rb = tangent_residual(s, x, b);
-    const double gauge_part = tangent_residual(s, x, a).squaredNorm() + CGAL::square(rb.dot(x[a].cross(x[b]).normalized()));
+    const Eigen::Vector3d rb = tangent_residual(s, x, w.b);
+    const double gauge_part =
+      tangent_residual(s, x, w.a).squaredNorm() + CGAL::square(rb.dot(x[w.a].cross(x[w.b]).normalized()));
     const bool whole_system = gauge_part > 0.5 * merit;
     const double collapse = collapse_ratio(s, x);
     bool factored = false;
@@ -109,81 +89,30 @@ public:
       shifts.clear();
       for(double shift = m_shift; shift < 11; shift *= 10) shifts.push_back(shift);
     }
-    bool stopped = false;
-    for(std::size_t i_shift = 0; i_shift < shifts.size() && !stopped; ++i_shift)
+    for(std::size_t i_shift = 0; i_shift < shifts.size(); ++i_shift)
     {
       const double shift = shifts[i_shift];
       for(int round = 0; round <= (m_refreeze ? refreeze_rounds() : 0); ++round)
       {
-        if((i_shift > 0 || round > 0) && must_stop()) { stopped = true; break; }
-        if(number_unknowns(a, b, frozen, id1, id2) == 0) { stopped = true; break; }  // every vertex frozen
-        Matrix A(static_cast<int>(m));  // the (rows, columns) constructor of CGAL 5.5.1 reads an uninitialized flag
-        assemble(s, x, t1, t2, id1, id2, shift, A, B);
-        double det = 1;
-        ++m_factorizations;
-        bool solved = m_solver.factor(A, det);
-        if(solved)
-        {
-          ++m_back_solves;
-          solved = m_solver.linear_solver(B, D) && det == 1;
-        }
-        for(long k = 0; solved && k < m; ++k)
-          solved = std::isfinite(D[k]);
-        if(solved && whole_system) solved = correct_gauge(s, x, t1, t2, id1, id2, a, b, shift, D);
-        if(!solved) break;
+        if((i_shift > 0 || round > 0) && must_stop()) return factored ? NO_DESCENT : SOLVER_FAILED;
+        if(number_unknowns(w.a, w.b, w.frozen, w.id1, w.id2) == 0) return factored ? NO_DESCENT : SOLVER_FAILED;  // every vertex frozen
+        if(!solve_shifted(s, x, shift, whole_system, w)) break;
         factored = true;
         const double t_min = shift == 0 ? 1e-4 : 0.1;
         Eigen::Vector3d full_boost = Eigen::Vector3d::Zero();
-        if(m_mobius_steps) full_boost = split_boost(x, tangent_vectors(D, t1, t2, id1, id2), rest);
-        // Each step length t is tried with boosts of the lengths below: the Newton step's (the
-        // whole boost, t |c|), that one capped at boost_cap(), a quarter and a sixteenth of it,
-        // and none; the one with the lowest merit is kept. The boost is searched apart from the
-        // rest because the residual depends on it only weakly: near a solution, the Newton boost
-        // is often radians long while the rest of the step is short (bunny, Tutte weights, input
-        // mesh at merit 1e-6: boosts of 0.5 to 22), and taken together both are cut short.
-        const double boost_length = full_boost.norm();
-        for(double t = 1; t > t_min; t *= 0.5)
+        if(m_mobius_steps) full_boost = split_boost(x, tangent_vectors(w.D, w.t1, w.t2, w.id1, w.id2), w.rest);
+        if(line_search(s, x, res, w, t_min, full_boost, merit, keep_positive, collapse))
         {
-          std::pair<double, double> best(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
-          const double full = t * boost_length;
-          const double lengths[5] = {full, (std::min)(full, boost_cap()), full / 4, full / 16, 0.};
-          for(int k = 0; k < (m_mobius_steps && full > 0 ? 5 : 1); ++k)
-          {
-            if(k == 1 && full <= boost_cap()) continue;  // the same boost as k = 0
-            const Eigen::Vector3d boost = full > 0 ? Eigen::Vector3d(full_boost * (lengths[k] / boost_length)) : full_boost;
-            const std::pair<double, double> r = trial_merit(s, boost, t, make_trial, trial, merit, keep_positive, collapse);
-            ++m_trials;
-            if(r.second < best.second)
-            {
-              best = r;
-              best_trial.swap(trial);  // make_trial() overwrites every entry of trial
-            }
-          }
-          if(best.second < merit)
-          {
-            x.swap(best_trial);
-            res = best.first;
-            m_shift = t < 1 ? shift : (shift >= 1e-3 ? shift / 10 : 0.);
-            m_refrozen_steps += round > 0;
-            return STEP_TAKEN;
-          }
+          m_shift = w.taken_length < 1 ? shift : (shift >= 1e-3 ? shift / 10 : 0.);
+          m_refrozen_steps += round > 0;
+          return STEP_TAKEN;
         }
         if(!keep_positive) break;
         const double t_freeze = m_refreeze ? (std::max)(t_min, 0.125) : t_min;
-        make_trial(t_freeze, t_freeze * full_boost);
-        bool more = false;
-        for(const auto& f : s.faces)
-          if(!is_positive(trial[f[0]], trial[f[1]], trial[f[2]]) && is_positive(x[f[0]], x[f[1]], x[f[2]]))
-            for(std::size_t v : f)
-            {
-              more = more || !frozen[v];
-              frozen[v] = 1;
-            }
-        if(!more) break;
+        if(!freeze_turned_faces(s, x, t_freeze, full_boost, w)) break;
       }
     }
-    if(!factored) return SOLVER_FAILED;
-    return NO_DESCENT;
+    return factored ? NO_DESCENT : SOLVER_FAILED;
   }
 
   // The plain Newton step at x (shift 0, no vertex frozen) as tangent vectors `d`: the
@@ -293,6 +222,115 @@ public:
 private:
   typedef typename LinearSolverTraits::Matrix Matrix;
   typedef typename LinearSolverTraits::Vector Vector;
+
+  // What one step keeps between its shifts and rounds: the tangent bases, the numbering of
+  // the unknowns (frozen vertices have none), the solution, and the trial positions.
+  struct Step_workspace
+  {
+    explicit Step_workspace(std::size_t n)
+      : id1(n), id2(n), frozen(n, 0), B(long(2 * n)), D(long(2 * n)), trial(n), best_trial(n)
+    {}
+    std::vector<Eigen::Vector3d> t1, t2;
+    std::size_t a = 0, b = 0;  // the vertices of the gauge
+    std::vector<long> id1, id2;
+    std::vector<char> frozen;
+    Vector B, D;
+    Positions trial, best_trial, rest;
+    double taken_length = 1;  // of the step taken by line_search()
+  };
+
+  // Solves the Newton system with `shift` into w.D; false if it does not factor, is not
+  // finite, or the gauge cannot be corrected.
+  bool solve_shifted(const Spherical_system& s, const Positions& x, double shift, bool whole_system, Step_workspace& w)
+  {
+    const long m = long(2 * s.n);  // every component keeps its row (see assemble())
+    Matrix A(static_cast<int>(m));  // the (rows, columns) constructor of CGAL 5.5.1 reads an uninitialized flag
+    assemble(s, x, w.t1, w.t2, w.id1, w.id2, shift, A, w.B);
+    double det = 1;
+    ++m_factorizations;
+    if(!m_solver.factor(A, det)) return false;
+    ++m_back_solves;
+    if(!m_solver.linear_solver(w.B, w.D) || det != 1) return false;
+    for(long k = 0; k < m; ++k)
+      if(!std::isfinite(w.D[k])) return false;
+    return !whole_system || correct_gauge(s, x, w.t1, w.t2, w.id1, w.id2, w.a, w.b, shift, w.D);
+  }
+
+  // The positions after the step w.D of length t (with the Mobius boost `boost` when
+  // m_mobius_steps), into w.trial.
+  void make_trial(const Positions& x, double t, const Eigen::Vector3d& boost, Step_workspace& w) const
+  {
+    if(m_mobius_steps)
+    {
+      boost_trial(x, boost, w.rest, t, w.trial);
+      return;
+    }
+    for(std::size_t i = 0; i < x.size(); ++i)
+    {
+      Eigen::Vector3d y = x[i];
+      if(w.id1[i] >= 0) y += t * w.D[w.id1[i]] * w.t1[i];
+      if(w.id2[i] >= 0) y += t * w.D[w.id2[i]] * w.t2[i];
+      w.trial[i] = y.normalized();
+    }
+  }
+
+  // Step lengths 1, 1/2, ... down to t_min: the first whose best trial lowers the merit is
+  // taken (x, res and w.taken_length updated). Each step length t is tried with boosts of
+  // the lengths below: the Newton step's (the whole boost, t |c|), that one capped at
+  // boost_cap(), a quarter and a sixteenth of it, and none; the one with the lowest merit is
+  // kept. The boost is searched apart from the rest because the residual depends on it only
+  // weakly: near a solution, the Newton boost is often radians long while the rest of the step
+  // is short (bunny, Tutte weights, input mesh at merit 1e-6: boosts of 0.5 to 22), and taken
+  // together both are cut short.
+  bool line_search(const Spherical_system& s, Positions& x, double& res, Step_workspace& w, double t_min,
+                   const Eigen::Vector3d& full_boost, double merit, bool keep_positive, double collapse)
+  {
+    auto trial_at = [&](double t, const Eigen::Vector3d& boost) { make_trial(x, t, boost, w); };
+    const double boost_length = full_boost.norm();
+    for(double t = 1; t > t_min; t *= 0.5)
+    {
+      std::pair<double, double> best(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+      const double full = t * boost_length;
+      const double lengths[5] = {full, (std::min)(full, boost_cap()), full / 4, full / 16, 0.};
+      for(int k = 0; k < (m_mobius_steps && full > 0 ? 5 : 1); ++k)
+      {
+        if(k == 1 && full <= boost_cap()) continue;  // the same boost as k = 0
+        const Eigen::Vector3d boost = full > 0 ? Eigen::Vector3d(full_boost * (lengths[k] / boost_length)) : full_boost;
+        const std::pair<double, double> r = trial_merit(s, boost, t, trial_at, w.trial, merit, keep_positive, collapse);
+        ++m_trials;
+        if(r.second < best.second)
+        {
+          best = r;
+          w.best_trial.swap(w.trial);  // make_trial() overwrites every entry of trial
+        }
+      }
+      if(best.second < merit)
+      {
+        x.swap(w.best_trial);
+        res = best.first;
+        w.taken_length = t;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // Freezes the vertices of the faces that the step of length t_freeze turns over; false if
+  // there are no new ones.
+  bool freeze_turned_faces(const Spherical_system& s, const Positions& x, double t_freeze,
+                           const Eigen::Vector3d& full_boost, Step_workspace& w) const
+  {
+    make_trial(x, t_freeze, t_freeze * full_boost, w);
+    bool more = false;
+    for(const auto& f : s.faces)
+      if(!is_positive(w.trial[f[0]], w.trial[f[1]], w.trial[f[2]]) && is_positive(x[f[0]], x[f[1]], x[f[2]]))
+        for(std::size_t v : f)
+        {
+          more = more || !w.frozen[v];
+          w.frozen[v] = 1;
+        }
+    return more;
+  }
 
   // The trial step of length t (with Mobius steps, with boost c) and its residual norms; the
   // merit is infinite if the step is refused: when `keep_positive` and some face is not

@@ -1,0 +1,81 @@
+// What the programs (the tool, render_spheres, the benchmarks) share; not part of the package.
+#ifndef SMSP_PROGRAM_SUPPORT_H
+#define SMSP_PROGRAM_SUPPORT_H
+
+#include <CGAL/Surface_mesh_spherical_parameterization/weights.h>
+
+#include <boost/program_options.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
+// Parses `options` and the positional arguments, into `files`; false with the reason in `error`.
+inline bool parse_command_line(int argc, char** argv, const boost::program_options::options_description& options,
+                               std::vector<std::string>& files, boost::program_options::variables_map& vm,
+                               std::string& error)
+{
+  namespace po = boost::program_options;
+  po::options_description all;
+  all.add(options).add_options()("files", po::value<std::vector<std::string>>(&files));
+  po::positional_options_description positional;
+  positional.add("files", -1);
+  try
+  {
+    po::store(po::command_line_parser(argc, argv).options(all).positional(positional).run(), vm);
+    po::notify(vm);
+  }
+  catch(const std::exception& e)
+  {
+    error = e.what();
+    return false;
+  }
+  return true;
+}
+
+// The weight type that weight_type_name() names `name`; false if none does.
+inline bool weight_type_from_name(const std::string& name, CGAL::Surface_mesh_spherical_parameterization::Weight_type& w)
+{
+  typedef CGAL::Surface_mesh_spherical_parameterization::Weight_type W;
+  for(W t : {W::TUTTE, W::COTANGENT, W::INVERSE_LENGTH, W::AUTHALIC})
+    if(name == CGAL::Surface_mesh_spherical_parameterization::weight_type_name(t))
+    {
+      w = t;
+      return true;
+    }
+  return false;
+}
+
+// x with `digits` decimals, or in scientific notation from 10^5.
+inline std::string fixed(double x, int digits)
+{
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), x >= 1e5 ? "%.2g" : "%.*f", digits, x);
+  return buffer;
+}
+
+// Process tuning, which changes the whole program's allocator: a library must not do it for its
+// users. Called once at the start: makes glibc's malloc keep the memory that the solvers free, for
+// reuse, instead of returning it to the system; false where it cannot (not glibc).
+//
+// Each Newton step allocates and frees buffers of megabytes (the Newton matrix, trial
+// positions, tangent bases). glibc serves large blocks with fresh pages and returns them when
+// freed, so each new block costs a page fault for each 4 KB page written first; on a virtual
+// machine that is a large part of a factorization's time. Memory no longer in use then stays
+// in the process for later allocations, and the peak can grow.
+inline bool keep_freed_memory()
+{
+#ifdef __GLIBC__
+  const int limit = 1 << 30;  // blocks below 1 GiB come from the heap, which is never trimmed
+  return mallopt(M_MMAP_THRESHOLD, limit) == 1 && mallopt(M_TRIM_THRESHOLD, limit) == 1;
+#else
+  return false;
+#endif
+}
+
+#endif
