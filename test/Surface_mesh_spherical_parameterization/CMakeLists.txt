@@ -22,7 +22,8 @@ if(NOT BUILD_TESTING)
   return()
 endif()
 
-foreach(t test_validation test_weights test_certificate test_solver test_hard_inputs test_baselines test_optimizer test_file_limits)
+foreach(t test_validation test_weights test_certificate test_solver test_hard_inputs test_baselines test_optimizer test_file_limits
+        test_point_location)
   create_single_source_cgal_program("${t}.cpp")
   target_link_libraries(${t} PRIVATE Surface_mesh_spherical_parameterization)
   target_compile_definitions(${t} PRIVATE SMSP_SHARED_MESHES_DEFAULT="${SMSP_SHARED_MESHES}")
@@ -137,6 +138,9 @@ add_test(NAME benchmark_distortion_smoke COMMAND benchmark_distortion --max-seco
 set_tests_properties(benchmark_distortion_smoke PROPERTIES
                      PASS_REGULAR_EXPRESSION "dragknob.off \\| 161 \\| two-hemispheres \\| [0-9.]+ / [0-9.]+ \\|.* \\| 0 \\| bijective")
 
+add_test(NAME benchmark_point_location_smoke COMMAND benchmark_point_location --queries 2000 ${data}/dragknob.off)
+set_tests_properties(benchmark_point_location_smoke PROPERTIES
+                     PASS_REGULAR_EXPRESSION "dragknob.off \\| 318 \\| certified, area optimizer \\|.*\\| 6000 of 6000 \\|")
 add_test(NAME benchmark_optimize_smoke COMMAND benchmark_optimize --modes area,isometric ${data}/dragknob.off)
 set_tests_properties(benchmark_optimize_smoke PROPERTIES
                      PASS_REGULAR_EXPRESSION "dragknob.off \\| 161 \\|.*\\| isometric \\|.*\\| certified \\|")

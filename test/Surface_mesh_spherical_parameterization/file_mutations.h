@@ -225,6 +225,12 @@ inline std::vector<Mutated_file> header_mutations(const Soup& s)
   add("PLY ascii over a binary body", ".ply", ply(s, "ascii", v, f, true));
   add("PLY binary over an ASCII body", ".ply", ply(s, "binary_little_endian", v, f, false));
   add("PLY format unknown", ".ply", ply(s, "text", v, f, false));
+  std::string no_element = ply(s, "ascii", v, f, false), uchar_z = no_element;
+  no_element.erase(no_element.find("element vertex"), no_element.find('\n', no_element.find("element vertex")) + 1
+                                                      - no_element.find("element vertex"));
+  add("PLY property before any element", ".ply", no_element);
+  uchar_z.replace(uchar_z.find("property float z"), 16, "property uchar z");
+  add("PLY vertex coordinate of type uchar", ".ply", uchar_z);
   for(bool binary : {false, true})
   {
     const std::string fmt = binary ? "binary_little_endian" : "ascii", tag = binary ? "PLY binary " : "PLY ascii ";

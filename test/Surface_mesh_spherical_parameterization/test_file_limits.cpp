@@ -2,7 +2,8 @@
 // bundled meshes in every format (file_mutations.h) are read, each in a child process, and each
 // answer must come within 2 s and 200 MB (peak resident set of the child, and every allocation
 // through operator new), with a message. Files whose header promises more than the file holds
-// must get ERROR_FILE_TOO_SHORT; the unmutated files must read.
+// must get ERROR_FILE_TOO_SHORT, the PLY headers that CGAL's reader misreads (a property before
+// any element, a coordinate of an integer type) ERROR_MALFORMED_FILE; the unmutated files must read.
 #include "file_mutations.h"
 #include "test_support.h"
 
@@ -160,6 +161,8 @@ int main()
       SMSP_CHECK(a.kilobytes <= max_kilobytes && !a.tried_too_much, what << ": too much memory");
       if(promises_too_much(f.name))
         SMSP_CHECK(a.status == SMSP::ERROR_FILE_TOO_SHORT, what << ": not rejected as too short");
+      if(f.name.compare(0, 13, "PLY property ") == 0 || f.name.compare(0, 19, "PLY vertex coordina") == 0)
+        SMSP_CHECK(a.status == SMSP::ERROR_MALFORMED_FILE, what << ": a header CGAL's reader misreads, not refused");
       if(is_unmutated(f.name))
         SMSP_CHECK(a.status == SMSP::OK, what << ": a valid file was rejected");
     }

@@ -20,6 +20,6 @@ int main()
   for(const auto& t : f) m.add_face(v[t[0]], v[t[1]], v[t[2]]);
   auto spm = m.add_property_map<Mesh::Vertex_index, K::Point_3>("v:sphere").first;
   const SMSP::Parameterization_result r = SMSP::parameterize(m, spm);
-  std::cout << "downstream: " << r.message << "; certificate: " << r.certificate.verdict() << std::endl;
+  std::cout << "downstream: " << r.message << std::endl;
   return r.is_valid() && r.certificate.is_bijective ? 0 : 1;
 }

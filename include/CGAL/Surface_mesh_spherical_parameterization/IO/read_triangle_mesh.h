@@ -20,6 +20,7 @@
 #include <CGAL/boost/graph/helpers.h>
 
 #include <fstream>
+#include <sstream>
 #include <new>
 #include <stdexcept>
 #include <string>
@@ -35,7 +36,9 @@ namespace IO {
 /// Reading goes through `CGAL::IO::read_polygon_soup()` (OFF, OBJ, PLY, STL, TS, VTP, 3MF), after
 /// `read_mesh_file_header()` has checked that the file can hold what its header promises (CGAL's
 /// readers allocate what a header or a face's vertex count says). ASCII OFF files are scanned
-/// first, one token at a time (CGAL's OFF reader trusts the indices it reads), and when the
+/// first, one token at a time (CGAL's OFF reader trusts the indices it reads), and read as plain
+/// OFF when they carry texture coordinates, colours or normals (CGAL 5.5 reads those at
+/// unchecked or unset indices; only the coordinates are kept), and when the
 /// reader refuses an OFF or OBJ file, it is scanned to name the defect (non-finite
 /// coordinate, index out of range, truncation). The soup is not validated.
 ///
@@ -63,7 +66,14 @@ Validation_report read_checked_polygon_soup(const std::string& filename, std::ve
   bool read = false;
   try
   {
-    read = CGAL::IO::read_polygon_soup(filename, points, polygons, CGAL::parameters::verbose(false));
+    std::string plain;
+    if(header.format == "OFF" && internal::plain_off_text(filename, plain))
+    {
+      std::istringstream in(plain);
+      read = CGAL::IO::read_OFF(in, points, polygons, CGAL::parameters::verbose(false));
+    }
+    else
+      read = CGAL::IO::read_polygon_soup(filename, points, polygons, CGAL::parameters::verbose(false));
   }
   catch(const std::bad_alloc&)  // a count the checks above cannot see (PLY or OFF colours)
   {

@@ -11,7 +11,9 @@
 
 #include <cctype>
 #include <cstdint>
+#include <fstream>
 #include <istream>
+#include <iterator>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -112,6 +114,29 @@ inline Off_keyword read_off_keyword(std::istream& in)
     std::getline(in, rest);
   }
   return k;
+}
+
+// CGAL 5.5's ASCII OFF scanner reads texture coordinates at an index it never sets when a
+// file has no colours, and colours past the end of short vertex lines. The package uses only
+// the coordinates, so an ASCII file with the ST, C or N prefix is given to CGAL as plain
+// [4][n]OFF, which takes the first numbers of each vertex line. `text` is then the file with its
+// keyword replaced; false if the keyword needs no change.
+inline bool plain_off_text(const std::string& filename, std::string& text)
+{
+  std::ifstream in(filename, std::ios::binary);
+  const Off_keyword k = read_off_keyword(in);
+  if(!k.found || k.binary || !(k.textures || k.colors || k.normals)) return false;
+  in.clear();
+  in.seekg(0);
+  text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  std::size_t i = 0;  // the keyword: the first word after comments and spaces
+  while(i < text.size() && (text[i] == '#' || std::isspace(static_cast<unsigned char>(text[i]))))
+    i = text[i] == '#' ? text.find('\n', i) : i + 1;
+  if(i >= text.size()) return false;
+  std::size_t j = i;
+  while(j < text.size() && std::isalnum(static_cast<unsigned char>(text[j]))) ++j;
+  text.replace(i, j - i, std::string(k.homogeneous ? "4" : "") + (k.dimensional ? "n" : "") + "OFF");
+  return true;
 }
 
 inline bool read_be32(std::istream& in, std::int32_t& v)
@@ -240,14 +265,23 @@ inline Validation_report read_ply_header(std::istream& in, std::string& format, 
       if(!parse_count(count, elements.back().count))
         return fail(unread, ERROR_MALFORMED_FILE, "the PLY element '" + name + "' has no valid count ('" + count + "')");
     }
-    else if(key == "property" && !elements.empty())
+    else if(key == "property")
     {
+      if(elements.empty())  // CGAL's reader would add it to the last of no elements
+        return fail(unread, ERROR_MALFORMED_FILE, "a PLY property comes before any element");
       std::string type, count_type, item_type, name;
       ls >> type;
+      if(type == "list") ls >> count_type >> item_type;
+      ls >> name;
+      const std::string& element = elements.back().name;
+      // CGAL's reader takes vertex coordinates as float or double without checking the type.
+      if((element == "vertex" || element == "vertices") && (name == "x" || name == "y" || name == "z")
+         && type != "float" && type != "float32" && type != "double" && type != "float64")
+        return fail(unread, ERROR_MALFORMED_FILE, "the PLY vertex coordinate '" + name + "' has type '" + type
+                                                    + "' (float or double expected)");
       Ply_property p;
       if(type == "list")
       {
-        ls >> count_type >> item_type >> name;
         p.size = ply_type_size(count_type);
         p.item_size = ply_type_size(item_type);
         if(elements.back().name == "face" && (name == "vertex_indices" || name == "vertex_index")) p.minimum_items = 3;
