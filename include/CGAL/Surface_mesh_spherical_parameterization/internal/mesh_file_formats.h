@@ -284,7 +284,7 @@ inline Validation_report read_ply_header(std::istream& in, std::string& format, 
       {
         p.size = ply_type_size(count_type);
         p.item_size = ply_type_size(item_type);
-        if(elements.back().name == "face" && (name == "vertex_indices" || name == "vertex_index")) p.minimum_items = 3;
+        if(element == "face" && (name == "vertex_indices" || name == "vertex_index")) p.minimum_items = 3;
         if(p.item_size == 0) format.clear();
       }
       else p.size = ply_type_size(type);
