@@ -14,6 +14,7 @@
 #ifdef __GLIBC__
 #include <malloc.h>
 #endif
+#include <unistd.h>
 
 // Parses `options` and the positional arguments, into `files`; false with the reason in `error`.
 inline bool parse_command_line(int argc, char** argv, const boost::program_options::options_description& options,
@@ -57,6 +58,14 @@ inline std::string fixed(double x, int digits)
   char buffer[64];
   std::snprintf(buffer, sizeof(buffer), x >= 1e5 ? "%.2g" : "%.*f", digits, x);
   return buffer;
+}
+
+// The default memory limit, three quarters of the physical memory, leaves room for the rest of
+// the machine; 0 if unknown.
+inline double default_memory_limit_mb()
+{
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+  return pages > 0 && page > 0 ? 0.75 * double(pages) * double(page) / 1e6 : 0;
 }
 
 // Process tuning, which changes the whole program's allocator: a library must not do it for its

@@ -143,14 +143,6 @@ std::uintmax_t estimated_bytes(const SMSP::IO::Mesh_file_header& h)
   return 64'000'000 + 10'000 * vertices;
 }
 
-// The default limit, three quarters of the physical memory, leaves room for the rest of the
-// machine; 0 if unknown.
-double default_memory_limit_mb()
-{
-  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
-  return pages > 0 && page > 0 ? 0.75 * double(pages) * double(page) / 1e6 : 0;
-}
-
 double memory_limit_mb = 0;
 
 // Beyond the estimate, the limit is the process's data limit, so that an allocation past it

@@ -26,8 +26,10 @@
 #include <CGAL/Surface_mesh_spherical_parameterization/Stereographic_initializer.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Two_hemispheres_initializer.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/distortion.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/make_icosphere.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/named_parameters.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/parameterize.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/resample_on_sphere.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/residual_diagnosis.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/validate.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/verify.h>

@@ -23,7 +23,7 @@ if(NOT BUILD_TESTING)
 endif()
 
 foreach(t test_validation test_weights test_certificate test_solver test_hard_inputs test_baselines test_optimizer test_file_limits
-        test_point_location)
+        test_applications)
   create_single_source_cgal_program("${t}.cpp")
   target_link_libraries(${t} PRIVATE Surface_mesh_spherical_parameterization)
   target_compile_definitions(${t} PRIVATE SMSP_SHARED_MESHES_DEFAULT="${SMSP_SHARED_MESHES}")
@@ -45,12 +45,16 @@ endif()
 # The command-line tool: exit code and one-line reason, on bundled inputs.
 set(tool $<TARGET_FILE:spherical_parameterize>)
 set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
-function(tool_test name expect_exit regex args)
+# Test `name`: `program` with `args` exits with `expect_exit` and prints a match of `regex`.
+function(program_test name program expect_exit regex args)
   string(REPLACE ";" "|" args "${args}")
-  add_test(NAME tool_${name}
-           COMMAND ${CMAKE_COMMAND} -DTOOL=${tool} -DEXPECT_EXIT=${expect_exit} "-DREGEX=${regex}"
-                   "-DARGS=-q|${args}" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_tool.cmake)
-  set_tests_properties(tool_${name} PROPERTIES LABELS Surface_mesh_spherical_parameterization_Tests)
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_COMMAND} -DTOOL=${program} -DEXPECT_EXIT=${expect_exit} "-DREGEX=${regex}"
+                   "-DARGS=${args}" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_tool.cmake)
+  set_tests_properties(${name} PROPERTIES LABELS Surface_mesh_spherical_parameterization_Tests)
+endfunction()
+function(tool_test name expect_exit regex args)
+  program_test(tool_${name} ${tool} ${expect_exit} "${regex}" "-q;${args}")
 endfunction()
 set(out ${CMAKE_CURRENT_BINARY_DIR})
 tool_test(help 0 "--weights" "--help")
@@ -109,6 +113,17 @@ if(NOT SMSP_SANITIZE)
                    ${tool} ${data}/fandisk.off ${out}/x.off)
   set_tests_properties(tool_memory_limits PROPERTIES PASS_REGULAR_EXPRESSION "no crash")
 endif()
+
+# Remeshing: spot on the icosphere of level 3 with the area-preserving map; levels past what
+# can be indexed or what the memory limit allows refused before anything is computed or written.
+set(remesh $<TARGET_FILE:remesh_on_sphere>)
+program_test(remesh_spot ${remesh} 0 "remeshed: 642 vertices, 1280 faces\nhausdorff: [0-9.e-]+ \\(([0-9]|1[0-9])\\.[0-9]+% of the bounding box diagonal\\)"
+             "--level;3;${data}/spot.off;${out}/spot_remeshed.off")
+program_test(remesh_level_past_indices ${remesh} 1 "level 14: more vertices than a mesh can index" "--level;14;${data}/spot.off;${out}/x.off")
+program_test(remesh_memory_limit ${remesh} 1 "level 9: 2621442 vertices need about [0-9]+ MB, the limit is 100 MB"
+             "--level;9;--max-memory;100;${data}/spot.off;${out}/not_written.off")
+add_test(NAME remesh_nothing_written COMMAND ${CMAKE_COMMAND} -E cat ${out}/not_written.off)
+set_tests_properties(remesh_nothing_written PROPERTIES DEPENDS remesh_memory_limit WILL_FAIL TRUE)
 
 # The renderer writes a PNG of the expected size (3 panels of 64 pixels; then 2 of 50).
 if(TARGET render_spheres)

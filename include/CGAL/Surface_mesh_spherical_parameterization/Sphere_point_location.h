@@ -25,6 +25,16 @@
 namespace CGAL {
 namespace Surface_mesh_spherical_parameterization {
 
+namespace internal {
+
+// A direction a locator accepts: finite and not zero.
+inline bool is_direction(double x, double y, double z)
+{
+  return std::isfinite(x) && std::isfinite(y) && std::isfinite(z) && (x != 0 || y != 0 || z != 0);
+}
+
+} // namespace internal
+
 /// \ingroup PkgSphericalParameterizationApplications
 /// \brief where a direction lies in a spherical triangulation: in the interior of a face, on an
 /// edge, or on a vertex.
@@ -116,7 +126,7 @@ public:
   /// `false` if the map is not certified or the direction is zero or not finite.
   bool locate(double x, double y, double z, Location& location) const
   {
-    if(status() != OK || !valid_direction(x, y, z)) return false;
+    if(status() != OK || !internal::is_direction(x, y, z)) return false;
     const K::Vector_3 d(x, y, z);
     const K::Ray_3 ray(K::Point_3(ORIGIN), d);
     // The ray meets a chord triangle exactly when d is in the closed cone of its face, so the
@@ -131,10 +141,12 @@ public:
   }
 
   /// locates the direction (x, y, z) by walking from the face `hint`. Returns `false` as
-  /// `locate()` without hint does.
-  bool locate(double x, double y, double z, face_descriptor hint, Location& location) const
+  /// `locate()` without hint does. If `steps` is not null, the number of faces the walk
+  /// crossed is added to `*steps`.
+  bool locate(double x, double y, double z, face_descriptor hint, Location& location,
+              std::size_t* steps = nullptr) const
   {
-    if(status() != OK || !valid_direction(x, y, z)) return false;
+    if(status() != OK || !internal::is_direction(x, y, z)) return false;
     const K::Vector_3 d(x, y, z);
     face_descriptor f = hint;
     // On a sphere a walk can circle; past this many faces the tree answers.
@@ -151,6 +163,7 @@ public:
         {
           f = face(opposite(out, m_tm), m_tm);
           inside = false;
+          if(steps) ++*steps;
           break;
         }
       if(inside) return contains(f, d, location);
@@ -184,11 +197,6 @@ private:
   {
     const auto& p = get(m_spm, v);
     return K::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  }
-
-  static bool valid_direction(double x, double y, double z)
-  {
-    return std::isfinite(x) && std::isfinite(y) && std::isfinite(z) && (x != 0 || y != 0 || z != 0);
   }
 
   // Exact orientation of (O, a, b, O + d).

@@ -52,6 +52,7 @@ enum nonlinear_solver_t { nonlinear_solver };
 enum initializer_t { initializer };
 enum method_t { method };
 enum distortion_optimizer_t { distortion_optimizer };
+enum memory_limit_t { memory_limit };
 } // namespace smsp_np
 
 #define CGAL_SMSP_NAMED_PARAMETER(NAME)                                                          \
@@ -90,6 +91,10 @@ template <typename T, typename NP> unspecified_type method(const T& value, const
 /// \ingroup PkgSphericalParameterizationMainFunction
 /// \brief named parameter: a model of `SphericalMapOptimizer` run after the solve (default: none).
 template <typename T, typename NP> unspecified_type distortion_optimizer(const T& value, const NP& base);
+/// \ingroup PkgSphericalParameterizationApplications
+/// \brief named parameter: the memory, in bytes, that an application may use (default: no limit
+/// but that of the allocator).
+template <typename T, typename NP> unspecified_type memory_limit(const T& value, const NP& base);
 #else
 CGAL_SMSP_NAMED_PARAMETER(weight_type)
 CGAL_SMSP_NAMED_PARAMETER(edge_weight_map)
@@ -100,6 +105,7 @@ CGAL_SMSP_NAMED_PARAMETER(nonlinear_solver)
 CGAL_SMSP_NAMED_PARAMETER(initializer)
 CGAL_SMSP_NAMED_PARAMETER(method)
 CGAL_SMSP_NAMED_PARAMETER(distortion_optimizer)
+CGAL_SMSP_NAMED_PARAMETER(memory_limit)
 #endif
 
 #undef CGAL_SMSP_NAMED_PARAMETER

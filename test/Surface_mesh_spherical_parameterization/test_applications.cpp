@@ -1,14 +1,20 @@
-// Point location on a certified spherical map: vertices, edge points and face interiors of an
-// icosphere located as such; random directions located in exactly one face, the same by the
-// tree, by the walk and by brute force; the interpolated sphere position points back along the
-// direction; the mesh positions interpolated on spot's map; an uncertified map and bad
-// directions refused.
+// The applications of a certified map.
+// Point location: vertices, edge points and face interiors of an icosphere located as such;
+// random directions located in exactly one face, the same by the tree, by the walk and by brute
+// force; the interpolated sphere position points back along the direction; the mesh positions
+// interpolated on spot's map; an uncertified map and bad directions refused.
+// Remeshing: the icosphere is certified as its own map and resamples to itself; spot resampled
+// on an icosphere gives a closed genus-0 mesh whose every vertex lies on spot; an uncertified
+// map, a bad sampling and a memory limit refused with nothing written.
 #include "test_support.h"
 
-#include <CGAL/Surface_mesh_spherical_parameterization/Sphere_point_location.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/IO/read_triangle_mesh.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/Sphere_point_location.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/make_icosphere.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/parameterize.h>
-#include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/resample_on_sphere.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/validate.h>
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/boost/graph/generators.h>
 
 #include <random>
@@ -19,17 +25,11 @@ typedef SMSP::Sphere_point_location<Mesh, Sphere_map> Locator;
 
 namespace {
 
-Mesh icosphere(Sphere_map& spm)
+Mesh icosphere(std::size_t level)
 {
   Mesh m;
-  CGAL::make_icosahedron(m, Point_3(0, 0, 0), 1.);
-  CGAL::Subdivision_method_3::Loop_subdivision(m, CGAL::parameters::number_of_iterations(2));
-  spm = m.add_property_map<Mesh::Vertex_index, Point_3>("v:sphere").first;
-  for(auto v : vertices(m))
-  {
-    const K::Vector_3 p = m.point(v) - CGAL::ORIGIN;
-    spm[v] = CGAL::ORIGIN + p / std::sqrt(p.squared_length());
-  }
+  SMSP_CHECK(SMSP::make_icosphere(level, m) == SMSP::OK && num_vertices(m) == SMSP::icosphere_vertices(level),
+             "icosphere of level " << level << ": " << num_vertices(m) << " vertices");
   return m;
 }
 
@@ -48,14 +48,12 @@ std::size_t faces_holding(const Mesh& m, Sphere_map spm, const K::Vector_3& d)
   return n;
 }
 
-} // namespace
-
-int main()
+void test_point_location()
 {
   // The icosphere, mapped onto itself.
   {
-    Sphere_map spm;
-    const Mesh m = icosphere(spm);
+    const Mesh m = icosphere(2);
+    const Sphere_map spm = m.points();
     const Locator locator(m, spm);
     SMSP_CHECK(locator.status() == SMSP::OK, "icosphere: certified");
     Locator::Location l;
@@ -144,5 +142,67 @@ int main()
     SMSP_CHECK(bad.status() == SMSP::ERROR_NOT_BIJECTIVE && !bad.locate(0, 0, 1, l) && !bad.locate(0, 0, 1, *faces(m).begin(), l),
                "the mesh itself as a sphere map: refused (" << bad.certificate().verdict() << ")");
   }
+}
+
+void test_remeshing()
+{
+  // The icosphere is its own certified map, and resamples to itself.
+  const Mesh sphere = icosphere(3);
+  SMSP_CHECK(SMSP::validate_triangle_mesh(sphere).is_valid() && SMSP::certify_spherical_embedding(sphere, sphere.points()).is_bijective,
+             "icosphere: closed genus 0, and certified as its own map");
+  {
+    Mesh same;
+    const SMSP::Resampling_report r = SMSP::resample_on_sphere(sphere, sphere.points(), sphere, same);
+    double moved = 0;
+    for(auto v : vertices(sphere)) moved = (std::max)(moved, std::sqrt(CGAL::squared_distance(sphere.point(v), same.point(v))));
+    SMSP_CHECK(r.is_valid() && r.vertices == num_vertices(sphere) && r.faces == num_faces(sphere) && moved < 1e-14,
+               "icosphere resampled on itself: " << r.message << ", vertices moved by " << moved);
+  }
+
+  // Spot on an icosphere: a closed genus-0 mesh on spot's surface.
+  Mesh spot;
+  SMSP_CHECK(SMSP::IO::read_triangle_mesh("data/spot.off", spot).is_valid(), "spot: read");
+  auto spm = spot.add_property_map<Mesh::Vertex_index, Point_3>("v:sphere").first;
+  SMSP_CHECK(SMSP::parameterize(spot, spm).is_valid(), "spot: certified map");
+  {
+    Mesh remeshed;
+    const SMSP::Resampling_report r = SMSP::resample_on_sphere(spot, spm, sphere, remeshed);
+    typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
+    CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> tree(faces(spot).first, faces(spot).second, spot);
+    std::size_t on_spot = 0;
+    for(auto v : vertices(remeshed)) on_spot += tree.squared_distance(remeshed.point(v)) < 1e-24;
+    SMSP_CHECK(r.is_valid() && SMSP::validate_triangle_mesh(remeshed).is_valid() && r.vertices == num_vertices(sphere),
+               "spot resampled: " << r.message << ", closed genus 0");
+    SMSP_CHECK(on_spot == num_vertices(remeshed), "spot resampled: " << on_spot << " of " << num_vertices(remeshed)
+                                                                      << " vertices on spot's surface");
+    SMSP_CHECK(r.walk_steps < 4 * num_vertices(sphere), "spot resampled: " << r.walk_steps << " walk steps for "
+                                                                            << num_vertices(sphere) << " directions");
+  }
+
+  // Bad input: nothing written.
+  Mesh tetrahedron, out;
+  CGAL::make_tetrahedron(Point_3(0, 0, 0), Point_3(1, 0, 0), Point_3(0, 1, 0), Point_3(0, 0, 1), out);
+  SMSP::Resampling_report r = SMSP::resample_on_sphere(spot, spot.points(), sphere, out);
+  SMSP_CHECK(r.status == SMSP::ERROR_NOT_BIJECTIVE && num_vertices(out) == 4,
+             "an uncertified map refused, nothing written: " << r.message);
+  Mesh bad_sampling = sphere;
+  bad_sampling.point(*vertices(bad_sampling).begin()) = Point_3(0, 0, 0);
+  r = SMSP::resample_on_sphere(spot, spm, bad_sampling, out);
+  SMSP_CHECK(r.status == SMSP::ERROR_INVALID_PARAMETER && num_vertices(out) == 4,
+             "a sampling direction at the origin refused: " << r.message);
+  r = SMSP::resample_on_sphere(spot, spm, sphere, out, SMSP::memory_limit(std::size_t(1) << 20));
+  SMSP_CHECK(r.status == SMSP::ERROR_MEMORY_LIMIT && num_vertices(out) == 4, "a memory limit of 1 MB: " << r.message);
+  SMSP_CHECK(SMSP::make_icosphere(14, out) == SMSP::ERROR_MEMORY_LIMIT && num_vertices(out) == 4
+               && SMSP::make_icosphere(9, out, SMSP::memory_limit(std::size_t(1) << 30)) == SMSP::ERROR_MEMORY_LIMIT
+               && num_vertices(out) == 4,
+             "icospheres past the indices or the memory limit refused, nothing written");
+}
+
+} // namespace
+
+int main()
+{
+  test_point_location();
+  test_remeshing();
   return smsp_finish();
 }
