@@ -14,6 +14,8 @@ create_single_source_cgal_program("optimize_sphere.cpp")
 target_link_libraries(optimize_sphere PRIVATE Surface_mesh_spherical_parameterization)
 create_single_source_cgal_program("remesh_on_sphere.cpp" NO_TESTING)
 target_link_libraries(remesh_on_sphere PRIVATE Surface_mesh_spherical_parameterization Boost::program_options)
+create_single_source_cgal_program("spherical_harmonics.cpp" NO_TESTING)
+target_link_libraries(spherical_harmonics PRIVATE Surface_mesh_spherical_parameterization Boost::program_options)
 create_single_source_cgal_program("locate_on_sphere.cpp")
 target_link_libraries(locate_on_sphere PRIVATE Surface_mesh_spherical_parameterization)
 

@@ -9,6 +9,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/surface_mesh_spherical_parameterization.h>
+#include "optimizer_choice.h"
 #include "program_support.h"
 
 #include <cmath>
@@ -20,19 +21,6 @@ typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 namespace SMSP = CGAL::Surface_mesh_spherical_parameterization;
 namespace PMP = CGAL::Polygon_mesh_processing;
-
-namespace {
-
-// The certified map of `mesh`, with the distortion optimizer named `optimize`.
-SMSP::Parameterization_result map_to_sphere(const Mesh& mesh, Mesh::Property_map<Mesh::Vertex_index, K::Point_3> sphere,
-                                            const std::string& optimize)
-{
-  if(optimize == "area") return SMSP::parameterize(mesh, sphere, SMSP::distortion_optimizer(SMSP::Area_preserving_optimizer<>()));
-  if(optimize == "isometric") return SMSP::parameterize(mesh, sphere, SMSP::distortion_optimizer(SMSP::Isometric_optimizer<>()));
-  return SMSP::parameterize(mesh, sphere);
-}
-
-} // namespace
 
 int main(int argc, char** argv)
 {
@@ -50,7 +38,7 @@ int main(int argc, char** argv)
   po::variables_map vm;
   std::string error;
   if(!parse_command_line(argc, argv, options, files, vm, error) || vm.count("help") || files.size() != 2
-     || (optimize != "none" && optimize != "area" && optimize != "isometric"))
+     || !optimizer_name_is_known(optimize))
   {
     std::cerr << (error.empty() ? "" : error + "\n") << options;
     return vm.count("help") ? EXIT_SUCCESS : EXIT_FAILURE;
@@ -76,7 +64,7 @@ int main(int argc, char** argv)
     return EXIT_FAILURE;
   }
   auto sphere = mesh.add_property_map<Mesh::Vertex_index, K::Point_3>("v:smsp_sphere").first;
-  const SMSP::Parameterization_result map = map_to_sphere(mesh, sphere, optimize);
+  const SMSP::Parameterization_result map = parameterize_with_optimizer(mesh, sphere, optimize);
   std::cout << "map: " << map.message << std::endl;
   if(!map.is_valid()) return EXIT_FAILURE;
   if(optimize != "none")

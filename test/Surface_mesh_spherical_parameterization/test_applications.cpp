@@ -6,6 +6,9 @@
 // Remeshing: the icosphere is certified as its own map and resamples to itself; spot resampled
 // on an icosphere gives a closed genus-0 mesh whose every vertex lies on spot; an uncertified
 // map, a bad sampling and a memory limit refused with nothing written.
+// Spherical harmonics: closed forms of degrees 0 to 2, the addition theorem up to degree 40;
+// the icosphere's coordinate functions have only degrees 0 and 1, converging with the level;
+// spot's reconstruction error falls with the degree; an uncertified map refused.
 #include "test_support.h"
 
 #include <CGAL/Surface_mesh_spherical_parameterization/IO/read_triangle_mesh.h>
@@ -13,6 +16,7 @@
 #include <CGAL/Surface_mesh_spherical_parameterization/make_icosphere.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/parameterize.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/resample_on_sphere.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/spherical_harmonics.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/validate.h>
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/boost/graph/generators.h>
@@ -198,11 +202,93 @@ void test_remeshing()
              "icospheres past the indices or the memory limit refused, nothing written");
 }
 
+// The largest power of degrees 2 to L over that of degree 1, for the icosphere of `level`
+// mapped to itself and moved by `shift`; the coefficients in `expansion`.
+double icosphere_harmonics(std::size_t level, const K::Vector_3& shift, SMSP::Spherical_harmonic_expansion& expansion)
+{
+  const Mesh sphere = icosphere(level);
+  Mesh moved = sphere;
+  for(auto v : vertices(moved)) moved.point(v) = moved.point(v) + shift;
+  SMSP_CHECK(SMSP::spherical_harmonic_expansion(sphere, sphere.points(), 6, expansion,
+                                                CGAL::parameters::vertex_point_map(moved.points())) == SMSP::OK,
+             "icosphere " << level << ": expanded");
+  double high = 0;
+  for(std::size_t l = 2; l <= 6; ++l) high = (std::max)(high, expansion.power(l));
+  return high / expansion.power(1);
+}
+
+void test_spherical_harmonics()
+{
+  const double pi = 3.14159265358979323846;
+  std::mt19937 random(11);
+  std::normal_distribution<double> normal;
+  std::size_t closed_forms = 0, addition = 0;
+  const std::size_t n = 200;
+  std::vector<double> y;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    K::Vector_3 d(normal(random), normal(random), normal(random));
+    SMSP::spherical_harmonics(40, d.x(), d.y(), d.z(), y);
+    d = d / std::sqrt(d.squared_length());
+    const double a = d.x(), b = d.y(), c = d.z(), k1 = std::sqrt(3 / (4 * pi)), k2 = std::sqrt(15 / pi);
+    const double expected[9] = {0.5 / std::sqrt(pi), k1 * b, k1 * c, k1 * a, k2 / 2 * a * b, k2 / 2 * b * c,
+                                std::sqrt(5 / pi) / 4 * (3 * c * c - 1), k2 / 2 * a * c, k2 / 4 * (a * a - b * b)};
+    bool same = true;
+    for(int k = 0; k < 9; ++k) same = same && std::abs(y[k] - expected[k]) < 1e-14;
+    closed_forms += same;
+    bool sums = true;
+    for(std::size_t l = 0; l <= 40; ++l)
+    {
+      double sum = 0;
+      for(std::size_t k = l * l; k < (l + 1) * (l + 1); ++k) sum += y[k] * y[k];
+      sums = sums && std::abs(sum - (2. * l + 1) / (4 * pi)) < 1e-11 * (2. * l + 1);
+    }
+    addition += sums;
+  }
+  SMSP_CHECK(closed_forms == n, "harmonics of degree 0 to 2 equal their closed forms at " << closed_forms << " of " << n);
+  SMSP_CHECK(addition == n, "the addition theorem holds to degree 40 at " << addition << " of " << n);
+
+  // The coordinate functions of a sphere: x = sqrt(4 pi / 3) Y_11, the shift in degree 0.
+  SMSP::Spherical_harmonic_expansion coarse, fine;
+  const K::Vector_3 shift(1, 2, 3);
+  const double coarse_high = icosphere_harmonics(4, shift, coarse), fine_high = icosphere_harmonics(5, shift, fine);
+  const double c1 = std::sqrt(4 * pi / 3), c0 = std::sqrt(4 * pi);
+  SMSP_CHECK(fine_high < 1e-9 && fine_high < coarse_high / 8,
+             "icosphere: the power of degrees 2 to 6 over that of degree 1 is " << coarse_high << " at level 4, "
+                                                                               << fine_high << " at level 5");
+  SMSP_CHECK(std::abs(fine.coefficients[3][0] - c1) < 1e-3 * c1 && std::abs(fine.coefficients[1][1] - c1) < 1e-3 * c1
+               && std::abs(fine.coefficients[2][2] - c1) < 1e-3 * c1,
+             "icosphere: x, y, z are sqrt(4 pi / 3) times Y_11, Y_1-1, Y_10 (" << fine.coefficients[3][0] << ")");
+  SMSP_CHECK(std::abs(fine.coefficients[0][0] - c0) < 1e-3 * c0 && std::abs(fine.coefficients[0][2] - 3 * c0) < 3e-3 * c0,
+             "icosphere moved by (1, 2, 3): degree 0 holds the shift (" << fine.coefficients[0][0] << ", "
+                                                                        << fine.coefficients[0][2] << ")");
+
+  // Spot: the error falls with the degree; an uncertified map is refused.
+  Mesh spot;
+  SMSP::IO::read_triangle_mesh("data/spot.off", spot);
+  auto spm = spot.add_property_map<Mesh::Vertex_index, Point_3>("v:sphere").first;
+  SMSP::parameterize(spot, spm);
+  SMSP::Spherical_harmonic_expansion expansion;
+  SMSP_CHECK(SMSP::spherical_harmonic_expansion(spot, spm, 16, expansion) == SMSP::OK, "spot: expanded");
+  const std::vector<SMSP::Reconstruction_error> e = SMSP::reconstruction_errors(spot, spm, spot.points(), expansion);
+  SMSP_CHECK(e.size() == 17 && e[16].rms < e[4].rms && e[4].rms < e[1].rms && e[1].rms < e[0].rms,
+             "spot: RMS error " << e[0].rms << ", " << e[1].rms << ", " << e[4].rms << ", " << e[16].rms
+                                << " at degrees 0, 1, 4, 16");
+  const std::array<double, 3> p = expansion.evaluate(spm[*vertices(spot).begin()].x(), spm[*vertices(spot).begin()].y(),
+                                                     spm[*vertices(spot).begin()].z(), 16);
+  const double d = std::sqrt(CGAL::squared_distance(Point_3(p[0], p[1], p[2]), spot.point(*vertices(spot).begin())));
+  SMSP_CHECK(d <= e[16].max, "spot: evaluate() agrees with the errors (" << d << " <= " << e[16].max << ")");
+  SMSP_CHECK(SMSP::spherical_harmonic_expansion(spot, spot.points(), 4, expansion) == SMSP::ERROR_NOT_BIJECTIVE
+               && expansion.degree == 16,
+             "an uncertified map refused, the expansion untouched");
+}
+
 } // namespace
 
 int main()
 {
   test_point_location();
   test_remeshing();
+  test_spherical_harmonics();
   return smsp_finish();
 }
