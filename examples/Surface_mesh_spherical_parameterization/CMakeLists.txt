@@ -19,6 +19,15 @@ target_link_libraries(spherical_harmonics PRIVATE Surface_mesh_spherical_paramet
 create_single_source_cgal_program("locate_on_sphere.cpp")
 target_link_libraries(locate_on_sphere PRIVATE Surface_mesh_spherical_parameterization)
 
+# Texture coordinates written as OBJ with `vt` through Assimp (CGAL's OBJ writer has no `vt`).
+find_package(assimp CONFIG QUIET)
+if(TARGET assimp::assimp)
+  create_single_source_cgal_program("sphere_uv.cpp" NO_TESTING)
+  target_link_libraries(sphere_uv PRIVATE Surface_mesh_spherical_parameterization Boost::program_options assimp::assimp)
+else()
+  message("NOTICE: Assimp not found (Debian: libassimp-dev); sphere_uv is not built.")
+endif()
+
 # The PNG renderer of the manual's figures (libpng only here, never in the headers).
 find_package(PNG)
 if(PNG_FOUND)

@@ -86,6 +86,10 @@ struct Scene
   std::vector<Vec> position, normal;             // per vertex
   std::vector<std::array<std::size_t, 3>> faces;
   std::vector<std::array<Vec, 3>> corner_color;  // per face
+  // If not empty, per face: texture coordinates, shown as a checkerboard of squares of
+  // `checker` (width, height) in uv, in place of the colors.
+  std::vector<std::array<Eigen::Vector2d, 3>> corner_uv;
+  Eigen::Vector2d checker;
 };
 
 // Rasterizes `scene` into the square panel at column `panel` of `image`, 2x2 supersampled.
@@ -120,7 +124,15 @@ void rasterize(const Scene& scene, Image& image, int panel, int size)
         if(z <= depth[k]) continue;
         depth[k] = z;
         const Vec n = (l0 * scene.normal[t[0]] + l1 * scene.normal[t[1]] + l2 * scene.normal[t[2]]).normalized();
-        const Vec albedo = l0 * scene.corner_color[f][0] + l1 * scene.corner_color[f][1] + l2 * scene.corner_color[f][2];
+        Vec albedo;
+        if(scene.corner_uv.empty())
+          albedo = l0 * scene.corner_color[f][0] + l1 * scene.corner_color[f][1] + l2 * scene.corner_color[f][2];
+        else
+        {
+          const Eigen::Vector2d uv = l0 * scene.corner_uv[f][0] + l1 * scene.corner_uv[f][1] + l2 * scene.corner_uv[f][2];
+          const long square = long(std::floor(uv.x() / scene.checker.x())) + long(std::floor(uv.y() / scene.checker.y()));
+          albedo = square % 2 == 0 ? Vec(0.95, 0.93, 0.88) : Vec(0.20, 0.33, 0.55);
+        }
         color[k] = albedo * (0.3 + 0.7 * std::abs(n.dot(light)));  // two-sided: inward meshes too
       }
   }
@@ -157,7 +169,8 @@ Vec diverging(double t)
 struct Method_run
 {
   std::string name;
-  std::vector<Vec> sphere;  // per vertex index
+  std::vector<Vec> sphere;                                   // per vertex index
+  std::vector<std::array<Eigen::Vector2d, 3>> corner_uv;  // per face, for the textured modes
 };
 
 } // namespace
@@ -178,7 +191,8 @@ int main(int argc, char** argv)
      "stereographic, two-hemispheres (the baselines), area, isometric (the Tutte map, then that distortion optimizer)")
     ("color", po::value<std::string>(&color_mode)->default_value("position"),
      "position (embeddings colored by original position) | area (log2 area ratio on the mesh) | angle (angle "
-     "distortion on the mesh)")
+     "distortion on the mesh) | cube, equirectangular (the mesh textured with a checkerboard through sphere_uv()'s "
+     "layout)")
     ("panel-size", po::value<int>(&size)->default_value(300), "panel width and height in pixels")
     ("view", po::value<std::string>(&view)->default_value("30,15"), "camera azimuth,elevation in degrees")
     ("max-seconds", po::value<double>(&max_seconds)->default_value(60), "time limit of each nullspace solve")
@@ -193,7 +207,8 @@ int main(int argc, char** argv)
   if(vm.count("help")) { std::cout << visible << "\n"; return 0; }
   if(files.size() != 1) { std::cerr << "render_spheres: expected one MESH (see --help)\n"; return 1; }
   if(size < 8 || size > 4096) { std::cerr << "render_spheres: --panel-size must be in [8, 4096]\n"; return 1; }
-  if(color_mode != "position" && color_mode != "area" && color_mode != "angle")
+  const bool textured = color_mode == "cube" || color_mode == "equirectangular";
+  if(color_mode != "position" && color_mode != "area" && color_mode != "angle" && !textured)
   { std::cerr << "render_spheres: unknown --color '" << color_mode << "'\n"; return 1; }
   double azimuth = 0, elevation = 0;
   char comma = 0;
@@ -228,8 +243,25 @@ int main(int argc, char** argv)
     if(r.status != SMSP::OK && r.status != SMSP::ERROR_NOT_BIJECTIVE && r.status != SMSP::ERROR_NOT_CONVERGED)
     { std::cerr << "render_spheres: " << name << ": " << r.message << "\n"; return 1; }
     std::cout << name << ": " << r.message << "\n";
-    Method_run run{name, std::vector<Vec>(n)};
+    Method_run run{name, std::vector<Vec>(n), {}};
     for(V v : vertices(mesh)) run.sphere[v.idx()] = to_vec(spm[v]).normalized();
+    if(textured)
+    {
+      auto uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
+      const SMSP::Uv_report layout = SMSP::sphere_uv(
+        mesh, spm, color_mode == "cube" ? SMSP::Uv_layout::CUBE : SMSP::Uv_layout::EQUIRECTANGULAR, uv);
+      std::cout << name << ": " << layout.message << "\n";
+      if(layout.status != SMSP::OK) return 1;
+      for(auto f : CGAL::faces(mesh))
+      {
+        std::array<Eigen::Vector2d, 3> corners;
+        int k = 0;
+        for(auto h : halfedges_around_face(prev(halfedge(f, mesh), mesh), mesh))
+          corners[k++] = Eigen::Vector2d(uv[h].x(), uv[h].y());
+        run.corner_uv.push_back(corners);
+      }
+      mesh.remove_property_map(uv);
+    }
     runs.push_back(run);
     mesh.remove_property_map(spm);
   }
@@ -293,6 +325,13 @@ int main(int argc, char** argv)
       sc.faces = triangles;
       for(std::size_t i = 0; i < n; ++i) { sc.position.push_back(R * x[i]); sc.normal.push_back(R * x[i]); }
       for(const auto& t : triangles) sc.corner_color.push_back({vertex_color[t[0]], vertex_color[t[1]], vertex_color[t[2]]});
+    }
+    else if(textured)
+    {
+      sc = mesh_scene();
+      sc.corner_uv = runs[m].corner_uv;
+      // Squares of 1/16 of a cube tile (1/3 x 1/2), or of 7.5 degrees.
+      sc.checker = color_mode == "cube" ? Eigen::Vector2d(1. / 48, 1. / 32) : Eigen::Vector2d(1. / 48, 1. / 24);
     }
     else
     {

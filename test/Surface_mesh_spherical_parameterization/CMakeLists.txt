@@ -125,6 +125,21 @@ program_test(remesh_memory_limit ${remesh} 1 "level 9: 2621442 vertices need abo
 add_test(NAME remesh_nothing_written COMMAND ${CMAKE_COMMAND} -E cat ${out}/not_written.off)
 set_tests_properties(remesh_nothing_written PROPERTIES DEPENDS remesh_memory_limit WILL_FAIL TRUE)
 
+# Spherical harmonics: the table of errors down to degree 8; a degree too large refused.
+set(harmonics $<TARGET_FILE:spherical_harmonics>)
+program_test(harmonics_spot ${harmonics} 0 "81 harmonics in [0-9.]+ s.*\n\\| 8 \\| [0-9.]+ \\| [0-9.]+ \\|"
+             "--degree;8;--output;${out}/spot_harmonics.off;${data}/spot.off")
+program_test(harmonics_degree_too_large ${harmonics} 1 "the degree is at most 1000" "--degree;5000;${data}/spot.off")
+
+# Texture coordinates: both layouts on spot, written as OBJ and read back.
+if(TARGET sphere_uv)
+  set(uv $<TARGET_FILE:sphere_uv>)
+  program_test(uv_cube ${uv} 0 "cube layout: [0-9]+ texture vertices for 2930 vertices, [0-9]+ faces across a seam, 0 inverted\nwrote [^\n]*: read back 5856 faces"
+               "${data}/spot.off;${out}/spot_cube.obj")
+  program_test(uv_equirectangular ${uv} 0 "equirectangular layout: .*, 0 inverted\nwrote [^\n]*: read back 5856 faces"
+               "--layout;equirectangular;${data}/spot.off;${out}/spot_equirectangular.obj")
+endif()
+
 # The renderer writes a PNG of the expected size (3 panels of 64 pixels; then 2 of 50).
 if(TARGET render_spheres)
   add_test(NAME render_spheres_png
@@ -137,7 +152,13 @@ if(TARGET render_spheres)
                    -DWIDTH=100 -DHEIGHT=50
                    "-DARGS=--methods|stereographic|--color|area|--panel-size|50|-o|${out}/render_area_test.png|${data}/dragknob.off"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_png.cmake)
-  set_tests_properties(render_spheres_png render_spheres_area_png PROPERTIES LABELS Surface_mesh_spherical_parameterization_Tests)
+  add_test(NAME render_spheres_checker_png
+           COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:render_spheres> -DPNG=${out}/render_checker_test.png
+                   -DWIDTH=100 -DHEIGHT=50
+                   "-DARGS=--methods|area|--color|cube|--panel-size|50|-o|${out}/render_checker_test.png|${data}/dragknob.off"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_png.cmake)
+  set_tests_properties(render_spheres_png render_spheres_area_png render_spheres_checker_png PROPERTIES
+                       LABELS Surface_mesh_spherical_parameterization_Tests)
 endif()
 
 # The benchmark runs (its tables are produced by hand, in Release, outside ctest).

@@ -9,6 +9,9 @@
 // Spherical harmonics: closed forms of degrees 0 to 2, the addition theorem up to degree 40;
 // the icosphere's coordinate functions have only degrees 0 and 1, converging with the level;
 // spot's reconstruction error falls with the degree; an uncertified map refused.
+// Texture coordinates: on spot, no uv triangle of either layout is inverted or wraps around; the
+// equirectangular latitudes of an icosphere with antipodal poles are exact; an uncertified map
+// and poles that share a face refused, nothing written.
 #include "test_support.h"
 
 #include <CGAL/Surface_mesh_spherical_parameterization/IO/read_triangle_mesh.h>
@@ -16,6 +19,7 @@
 #include <CGAL/Surface_mesh_spherical_parameterization/make_icosphere.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/parameterize.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/resample_on_sphere.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/sphere_uv.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/spherical_harmonics.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/validate.h>
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -283,6 +287,65 @@ void test_spherical_harmonics()
              "an uncertified map refused, the expansion untouched");
 }
 
+void test_sphere_uv()
+{
+  typedef Mesh::Property_map<Mesh::Halfedge_index, K::Point_2> Uv_map;
+  Mesh spot;
+  SMSP::IO::read_triangle_mesh("data/spot.off", spot);
+  auto spm = spot.add_property_map<Mesh::Vertex_index, Point_3>("v:sphere").first;
+  SMSP::parameterize(spot, spm);
+  Uv_map uv = spot.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv", K::Point_2(-1, -1)).first;
+  for(SMSP::Uv_layout layout : {SMSP::Uv_layout::CUBE, SMSP::Uv_layout::EQUIRECTANGULAR})
+  {
+    const bool cube = layout == SMSP::Uv_layout::CUBE;
+    const SMSP::Uv_report r = SMSP::sphere_uv(spot, spm, layout, uv);
+    // No wrap: the corners of a face within one tile (cube) or less than half a turn apart.
+    std::size_t wrapped = 0, outside = 0;
+    for(auto f : faces(spot))
+    {
+      double low[2] = {HUGE_VAL, HUGE_VAL}, high[2] = {-HUGE_VAL, -HUGE_VAL};
+      for(auto h : halfedges_around_face(halfedge(f, spot), spot))
+      {
+        const double c[2] = {uv[h].x(), uv[h].y()};
+        for(int k = 0; k < 2; ++k) low[k] = (std::min)(low[k], c[k]), high[k] = (std::max)(high[k], c[k]);
+      }
+      wrapped += cube ? std::floor(3 * low[0]) != std::floor(3 * high[0])
+                          || std::floor(2 * low[1]) != std::floor(2 * high[1])
+                      : high[0] - low[0] >= 0.5;
+      outside += low[0] < 0 || high[0] > (cube ? 1 : 2) || low[1] < 0 || high[1] > 1;
+    }
+    SMSP_CHECK(r.is_valid() && r.inverted_faces == 0 && wrapped == 0 && outside == 0
+                 && r.texture_vertices > num_vertices(spot),
+               "spot, " << r.message << "; " << wrapped << " wrapped around, " << outside << " outside the square");
+  }
+  // Bad input: nothing written.
+  Uv_map untouched = spot.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:untouched", K::Point_2(-1, -1)).first;
+  SMSP::Uv_report r = SMSP::sphere_uv(spot, spot.points(), SMSP::Uv_layout::CUBE, untouched);
+  const Mesh::Vertex_index v0 = *vertices(spot).begin(), v1 = target(halfedge(v0, spot), spot);
+  SMSP_CHECK(r.status == SMSP::ERROR_NOT_BIJECTIVE && untouched[*halfedges(spot).begin()] == K::Point_2(-1, -1),
+             "an uncertified map refused, nothing written: " << r.message);
+  r = SMSP::sphere_uv(spot, spm, SMSP::Uv_layout::EQUIRECTANGULAR, untouched, SMSP::north_pole(v0, SMSP::south_pole(v1)));
+  SMSP_CHECK(r.status == SMSP::ERROR_INVALID_PARAMETER && untouched[*halfedges(spot).begin()] == K::Point_2(-1, -1),
+             "poles that share a face refused: " << r.message);
+
+  // The icosphere with antipodal poles: v is 1/2 + latitude / pi exactly.
+  const Mesh sphere = icosphere(3);
+  auto d = [&sphere](Mesh::Vertex_index v) { return sphere.point(v) - CGAL::ORIGIN; };
+  Mesh::Vertex_index north = *vertices(sphere).begin(), south = north;
+  for(auto v : vertices(sphere))
+    if(d(v) * d(north) < d(south) * d(north)) south = v;
+  Mesh with_uv = sphere;
+  Uv_map suv = with_uv.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
+  r = SMSP::sphere_uv(with_uv, with_uv.points(), SMSP::Uv_layout::EQUIRECTANGULAR, suv,
+                      SMSP::north_pole(north, SMSP::south_pole(south)));
+  double worst = 0;
+  const double pi = 3.14159265358979323846;
+  for(auto h : halfedges(with_uv))
+    if(!is_border(h, with_uv))
+      worst = (std::max)(worst, std::abs(std::sin(pi * (suv[h].y() - 0.5)) - d(target(h, with_uv)) * d(north)));
+  SMSP_CHECK(r.is_valid() && worst < 1e-12, "icosphere, antipodal poles: " << r.message << "; latitudes off by " << worst);
+}
+
 } // namespace
 
 int main()
@@ -290,5 +353,6 @@ int main()
   test_point_location();
   test_remeshing();
   test_spherical_harmonics();
+  test_sphere_uv();
   return smsp_finish();
 }

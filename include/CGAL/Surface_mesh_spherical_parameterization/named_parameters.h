@@ -53,6 +53,8 @@ enum initializer_t { initializer };
 enum method_t { method };
 enum distortion_optimizer_t { distortion_optimizer };
 enum memory_limit_t { memory_limit };
+enum north_pole_t { north_pole };
+enum south_pole_t { south_pole };
 } // namespace smsp_np
 
 #define CGAL_SMSP_NAMED_PARAMETER(NAME)                                                          \
@@ -95,6 +97,12 @@ template <typename T, typename NP> unspecified_type distortion_optimizer(const T
 /// \brief named parameter: the memory, in bytes, that an application may use (default: no limit
 /// but that of the allocator).
 template <typename T, typename NP> unspecified_type memory_limit(const T& value, const NP& base);
+/// \ingroup PkgSphericalParameterizationApplications
+/// \brief named parameter: the vertex at the north pole of `sphere_uv()`'s equirectangular layout.
+template <typename T, typename NP> unspecified_type north_pole(const T& value, const NP& base);
+/// \ingroup PkgSphericalParameterizationApplications
+/// \brief named parameter: the vertex at the south pole of `sphere_uv()`'s equirectangular layout.
+template <typename T, typename NP> unspecified_type south_pole(const T& value, const NP& base);
 #else
 CGAL_SMSP_NAMED_PARAMETER(weight_type)
 CGAL_SMSP_NAMED_PARAMETER(edge_weight_map)
@@ -106,6 +114,8 @@ CGAL_SMSP_NAMED_PARAMETER(initializer)
 CGAL_SMSP_NAMED_PARAMETER(method)
 CGAL_SMSP_NAMED_PARAMETER(distortion_optimizer)
 CGAL_SMSP_NAMED_PARAMETER(memory_limit)
+CGAL_SMSP_NAMED_PARAMETER(north_pole)
+CGAL_SMSP_NAMED_PARAMETER(south_pole)
 #endif
 
 #undef CGAL_SMSP_NAMED_PARAMETER
