@@ -30,6 +30,7 @@
 #include <CGAL/Surface_mesh_spherical_parameterization/named_parameters.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/parameterize.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/resample_on_sphere.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/sphere_correspondence.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/sphere_uv.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/spherical_harmonics.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/residual_diagnosis.h>

@@ -1,0 +1,144 @@
+// Transfers per-vertex values from mesh A to mesh B through their certified spherical maps and a
+// rotation between the spheres (from landmark pairs, or the best one the search finds), and
+// writes B as PLY with them: by default A's positions as colors (what of A each vertex of B
+// corresponds to); with --attribute, the columns of a table with one row per vertex of A.
+//
+//   transfer_attributes [--attribute TABLE] [--landmarks PAIRS] [--optimize MODE] A B OUT.ply
+#include "correspondence_support.h"
+#include "program_support.h"
+
+#include <CGAL/IO/Color.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <Eigen/Dense>
+
+namespace SMSP = CGAL::Surface_mesh_spherical_parameterization;
+
+namespace {
+
+// The table of `rows` rows of the same number of columns; false with the reason in `error`.
+bool read_table(const std::string& file, std::size_t rows, std::vector<Eigen::VectorXd>& table, std::string& error)
+{
+  std::ifstream in(file);
+  if(!in)
+  {
+    error = file + ": cannot open the file";
+    return false;
+  }
+  std::string line;
+  for(std::size_t row = 1; std::getline(in, line); ++row)
+  {
+    if(line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    std::istringstream fields(line);
+    std::vector<double> values;
+    for(double x; fields >> x;) values.push_back(x);
+    if(!fields.eof() || values.empty() || (!table.empty() && std::size_t(table[0].size()) != values.size()))
+    {
+      error = file + ", line " + std::to_string(row) + ": expected " +
+              (table.empty() ? std::string("numbers") : std::to_string(table[0].size()) + " numbers");
+      return false;
+    }
+    table.push_back(Eigen::Map<Eigen::VectorXd>(values.data(), Eigen::Index(values.size())));
+  }
+  if(table.size() != rows)
+  {
+    error = file + ": " + std::to_string(table.size()) + " rows, but mesh A has " + std::to_string(rows) + " vertices";
+    return false;
+  }
+  return true;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  namespace po = boost::program_options;
+  std::string attribute_file, landmark_file, optimize = "area";
+  po::options_description options("transfer_attributes [options] A B OUT.ply");
+  options.add_options()("help,h", "this help")
+    ("attribute", po::value<std::string>(&attribute_file),
+     "a table of numbers, one row per vertex of A (default: A's positions as colors)")
+    ("landmarks", po::value<std::string>(&landmark_file),
+     "pairs of vertex indices of A and B, one pair per line, at least 3 (default: the search)")
+    ("optimize", po::value<std::string>(&optimize)->default_value(optimize), "distortion optimizer: none, area or isometric");
+  std::vector<std::string> files;
+  po::variables_map vm;
+  std::string error;
+  if(!parse_command_line(argc, argv, options, files, vm, error) || vm.count("help") || files.size() != 3
+     || !optimizer_name_is_known(optimize))
+  {
+    std::cerr << (error.empty() ? "" : error + "\n") << options;
+    return vm.count("help") ? EXIT_SUCCESS : EXIT_FAILURE;
+  }
+  Mapped_mesh a, b;
+  std::vector<Eigen::VectorXd> table;
+  if(!read_and_map(files[0], optimize, a, error)
+     || (!attribute_file.empty() && !read_table(attribute_file, num_vertices(a.mesh), table, error))
+     || !read_and_map(files[1], optimize, b, error))
+  {
+    std::cerr << error << std::endl;
+    return EXIT_FAILURE;
+  }
+  const SMSP::Sphere_rotation rotation = sphere_rotation(a, b, landmark_file, error);
+  if(!rotation.is_valid())
+  {
+    std::cerr << error << std::endl;
+    return EXIT_FAILURE;
+  }
+
+  auto values_a = a.mesh.add_property_map<Mesh::Vertex_index, Eigen::VectorXd>("v:values").first;
+  if(table.empty())
+  {
+    const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(a.mesh);
+    for(Mesh::Vertex_index v : vertices(a.mesh))
+    {
+      const K::Point_3& p = a.mesh.point(v);
+      values_a[v] = Eigen::Vector3d((p.x() - box.xmin()) / (box.xmax() - box.xmin()),
+                                    (p.y() - box.ymin()) / (box.ymax() - box.ymin()),
+                                    (p.z() - box.zmin()) / (box.zmax() - box.zmin()));
+    }
+  }
+  else
+    for(Mesh::Vertex_index v : vertices(a.mesh)) values_a[v] = table[v.idx()];
+  auto values_b = b.mesh.add_property_map<Mesh::Vertex_index, Eigen::VectorXd>("v:values").first;
+  const SMSP::Error_code transferred =
+    SMSP::transfer_attribute(a.mesh, a.sphere, values_a, b.mesh, b.sphere, rotation, values_b);
+  if(transferred != SMSP::OK)
+  {
+    std::cerr << "transfer: " << SMSP::get_error_message(transferred) << std::endl;
+    return EXIT_FAILURE;
+  }
+
+  // B with the values, as the PLY writer writes them: colors, or one double property per column.
+  Mesh out = b.mesh;
+  auto copied_sphere = out.property_map<Mesh::Vertex_index, K::Point_3>("v:smsp_sphere").first;
+  auto copied_values = out.property_map<Mesh::Vertex_index, Eigen::VectorXd>("v:values").first;
+  out.remove_property_map(copied_sphere);
+  out.remove_property_map(copied_values);
+  if(table.empty())
+  {
+    auto color = out.add_property_map<Mesh::Vertex_index, CGAL::IO::Color>("v:color").first;
+    for(Mesh::Vertex_index v : vertices(out))
+    {
+      const Eigen::Vector3d c = values_b[v].cwiseMax(0.).cwiseMin(1.) * 255 + Eigen::Vector3d::Constant(0.5);
+      color[v] = CGAL::IO::Color((unsigned char)c[0], (unsigned char)c[1], (unsigned char)c[2]);
+    }
+  }
+  else
+    for(Eigen::Index k = 0; k < table[0].size(); ++k)
+    {
+      auto column = out.add_property_map<Mesh::Vertex_index, double>("v:attribute_" + std::to_string(k)).first;
+      for(Mesh::Vertex_index v : vertices(out)) column[v] = values_b[v][k];
+    }
+  if(!CGAL::IO::write_PLY(files[2], out, CGAL::parameters::stream_precision(17)))
+  {
+    std::cerr << files[2] << ": cannot write the file" << std::endl;
+    return EXIT_FAILURE;
+  }
+  std::cout << "wrote " << files[2] << ": " << out.number_of_vertices() << " vertices of B with "
+            << (table.empty() ? std::string("A's positions as colors")
+                              : std::to_string(table[0].size()) + " columns of values")
+            << std::endl;
+  return EXIT_SUCCESS;
+}
