@@ -140,6 +140,24 @@ if(TARGET sphere_uv)
                "--layout;equirectangular;${data}/spot.off;${out}/spot_equirectangular.obj")
 endif()
 
+# Correspondence: colors of spot on dragknob, a morph between them; landmarks out of range and a
+# table of the wrong size refused, nothing written.
+set(transfer $<TARGET_FILE:transfer_attributes>)
+program_test(transfer_spot_dragknob ${transfer} 0 "rotation: best rotation on the sphere.*wrote [^\n]*: 161 vertices of B with A's positions as colors"
+             "${data}/spot.off;${data}/dragknob.off;${out}/dragknob_colors.ply")
+program_test(transfer_landmarks_out_of_range ${transfer} 1 "landmark pair \\(3, 999999\\): a vertex index is out of range"
+             "--landmarks;${data}/landmarks_out_of_range.txt;${data}/spot.off;${data}/dragknob.off;${out}/not_written.ply")
+program_test(transfer_attribute_wrong_size ${transfer} 1 "3 rows, but mesh A has 2930 vertices"
+             "--attribute;${data}/attribute_three_rows.txt;${data}/spot.off;${data}/dragknob.off;${out}/not_written.ply")
+add_test(NAME transfer_nothing_written COMMAND ${CMAKE_COMMAND} -E cat ${out}/not_written.ply)
+set_tests_properties(transfer_nothing_written PROPERTIES WILL_FAIL TRUE
+                     DEPENDS "transfer_landmarks_out_of_range;transfer_attribute_wrong_size")
+if(TARGET morph_meshes)
+  file(MAKE_DIRECTORY ${out}/morph)
+  program_test(morph_spot_dragknob $<TARGET_FILE:morph_meshes> 0 "wrote 3 frames of 642 vertices"
+               "--frames;3;--level;3;--panel-size;32;${data}/spot.off;${data}/dragknob.off;${out}/morph")
+endif()
+
 # The renderer writes a PNG of the expected size (3 panels of 64 pixels; then 2 of 50).
 if(TARGET render_spheres)
   add_test(NAME render_spheres_png

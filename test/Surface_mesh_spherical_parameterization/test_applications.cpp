@@ -12,6 +12,9 @@
 // Texture coordinates: on spot, no uv triangle of either layout is inverted or wraps around; the
 // equirectangular latitudes of an icosphere with antipodal poles are exact; an uncertified map
 // and poles that share a face refused, nothing written.
+// Correspondence: landmarks that are a known rotation are recovered, and the search finds it
+// without them; transfer from a mesh to itself is the identity; landmarks out of range, repeated
+// or too few refused.
 #include "test_support.h"
 
 #include <CGAL/Surface_mesh_spherical_parameterization/IO/read_triangle_mesh.h>
@@ -19,6 +22,7 @@
 #include <CGAL/Surface_mesh_spherical_parameterization/make_icosphere.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/parameterize.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/resample_on_sphere.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/sphere_correspondence.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/sphere_uv.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/spherical_harmonics.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/validate.h>
@@ -346,6 +350,61 @@ void test_sphere_uv()
   SMSP_CHECK(r.is_valid() && worst < 1e-12, "icosphere, antipodal poles: " << r.message << "; latitudes off by " << worst);
 }
 
+void test_correspondence()
+{
+  Mesh spot;
+  SMSP::IO::read_triangle_mesh("data/spot.off", spot);
+  auto spm = spot.add_property_map<Mesh::Vertex_index, Point_3>("v:sphere").first;
+  SMSP::parameterize(spot, spm);
+  // B: the same mesh, its map turned by a known rotation.
+  const Eigen::Matrix3d R0 = Eigen::AngleAxisd(2.0, Eigen::Vector3d(1, -2, 0.5).normalized()).toRotationMatrix();
+  auto turned = spot.add_property_map<Mesh::Vertex_index, Point_3>("v:turned").first;
+  for(auto v : vertices(spot))
+  {
+    const Eigen::Vector3d d = R0 * Eigen::Vector3d(spm[v].x(), spm[v].y(), spm[v].z());
+    turned[v] = Point_3(d.x(), d.y(), d.z());
+  }
+  auto angle_to_R0 = [&R0](const SMSP::Sphere_rotation& r) {
+    Eigen::Matrix3d R;
+    for(int i = 0; i < 3; ++i)
+      for(int j = 0; j < 3; ++j) R(i, j) = r.matrix[i][j];
+    return Eigen::AngleAxisd(R * R0.transpose()).angle();
+  };
+  const std::vector<std::pair<std::size_t, std::size_t>> landmarks = {{10, 10}, {500, 500}, {2000, 2000}, {2900, 2900}};
+  const SMSP::Sphere_rotation by_landmarks = SMSP::rotation_from_landmarks(spot, spm, spot, turned, landmarks);
+  SMSP_CHECK(by_landmarks.is_valid() && angle_to_R0(by_landmarks) < 1e-12 && by_landmarks.residual < 1e-12,
+             "landmarks: the known rotation recovered to " << angle_to_R0(by_landmarks) << " rad; " << by_landmarks.message);
+  const SMSP::Sphere_rotation searched = SMSP::best_sphere_rotation(spot, spm, spot, turned);
+  SMSP_CHECK(searched.is_valid() && angle_to_R0(searched) < 0.2 * 3.14159265358979323846 / 180,
+             "search: the known rotation found to " << angle_to_R0(searched) * 180 / 3.14159265358979323846
+                                                     << " degrees; " << searched.message);
+
+  // Transfer from the mesh to itself, through the turned map: the identity.
+  auto position = spot.add_property_map<Mesh::Vertex_index, Eigen::Vector3d>("v:position").first;
+  auto transferred = spot.add_property_map<Mesh::Vertex_index, Eigen::Vector3d>("v:transferred").first;
+  for(auto v : vertices(spot)) position[v] = Eigen::Vector3d(spot.point(v).x(), spot.point(v).y(), spot.point(v).z());
+  double moved = 0;
+  const SMSP::Error_code t = SMSP::transfer_attribute(spot, spm, position, spot, turned, by_landmarks, transferred);
+  for(auto v : vertices(spot)) moved = (std::max)(moved, (transferred[v] - position[v]).norm());
+  SMSP_CHECK(t == SMSP::OK && moved < 1e-9, "transfer to itself: values moved by " << moved);
+
+  // Bad input.
+  const std::vector<std::pair<std::size_t, std::size_t>> out_of_range = {{1, 1}, {2, 2}, {3, 2930}},
+                                                         repeated = {{1, 1}, {2, 2}, {1, 3}}, too_few = {{1, 1}, {2, 2}};
+  const SMSP::Sphere_rotation r1 = SMSP::rotation_from_landmarks(spot, spm, spot, turned, out_of_range),
+                              r2 = SMSP::rotation_from_landmarks(spot, spm, spot, turned, repeated),
+                              r3 = SMSP::rotation_from_landmarks(spot, spm, spot, turned, too_few),
+                              r4 = SMSP::rotation_from_landmarks(spot, spot.points(), spot, turned, landmarks);
+  SMSP_CHECK(r1.status == SMSP::ERROR_INVALID_PARAMETER && r2.status == SMSP::ERROR_INVALID_PARAMETER
+               && r3.status == SMSP::ERROR_INVALID_PARAMETER && r4.status == SMSP::ERROR_NOT_BIJECTIVE,
+             "landmarks refused: " << r1.message << " / " << r2.message << " / " << r3.message << " / " << r4.message);
+  auto untouched = spot.add_property_map<Mesh::Vertex_index, Eigen::Vector3d>("v:untouched", Eigen::Vector3d(7, 7, 7)).first;
+  SMSP_CHECK(SMSP::transfer_attribute(spot, spot.points(), position, spot, turned, by_landmarks, untouched) == SMSP::ERROR_NOT_BIJECTIVE
+               && SMSP::transfer_attribute(spot, spm, position, spot, turned, r1, untouched) == SMSP::ERROR_INVALID_PARAMETER
+               && untouched[*vertices(spot).begin()] == Eigen::Vector3d(7, 7, 7),
+             "transfer through an uncertified map or an invalid rotation refused, nothing written");
+}
+
 } // namespace
 
 int main()
@@ -354,5 +413,6 @@ int main()
   test_remeshing();
   test_spherical_harmonics();
   test_sphere_uv();
+  test_correspondence();
   return smsp_finish();
 }
