@@ -8,8 +8,8 @@ target_link_libraries(benchmark_sphere PRIVATE Surface_mesh_spherical_parameteri
                       nlohmann_json::nlohmann_json)
 create_single_source_cgal_program("benchmark_distortion.cpp" NO_TESTING)
 target_link_libraries(benchmark_distortion PRIVATE Surface_mesh_spherical_parameterization Boost::program_options)
-create_single_source_cgal_program("benchmark_point_location.cpp" NO_TESTING)
-target_link_libraries(benchmark_point_location PRIVATE Surface_mesh_spherical_parameterization Boost::program_options)
+create_single_source_cgal_program("benchmark_applications.cpp" NO_TESTING)
+target_link_libraries(benchmark_applications PRIVATE Surface_mesh_spherical_parameterization Boost::program_options)
 create_single_source_cgal_program("benchmark_optimize.cpp" NO_TESTING)
 target_link_libraries(benchmark_optimize PRIVATE Surface_mesh_spherical_parameterization Boost::program_options)
 

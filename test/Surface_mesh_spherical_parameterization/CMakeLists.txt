@@ -192,9 +192,9 @@ add_test(NAME benchmark_distortion_smoke COMMAND benchmark_distortion --max-seco
 set_tests_properties(benchmark_distortion_smoke PROPERTIES
                      PASS_REGULAR_EXPRESSION "dragknob.off \\| 161 \\| two-hemispheres \\| [0-9.]+ / [0-9.]+ \\|.* \\| 0 \\| bijective")
 
-add_test(NAME benchmark_point_location_smoke COMMAND benchmark_point_location --queries 2000 ${data}/dragknob.off)
-set_tests_properties(benchmark_point_location_smoke PROPERTIES
-                     PASS_REGULAR_EXPRESSION "dragknob.off \\| 318 \\| certified, area optimizer \\|.*\\| 6000 of 6000 \\|")
+add_test(NAME benchmark_applications_smoke COMMAND benchmark_applications --queries 2000 --level 3 --degree 8 ${data}/dragknob.off)
+set_tests_properties(benchmark_applications_smoke PROPERTIES
+                     PASS_REGULAR_EXPRESSION "dragknob.off \\| 318 \\| certified, area optimizer \\|.*\\| 6000 of 6000 \\|.*\n\\| dragknob.off \\| area optimizer \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| 0 \\|")
 add_test(NAME benchmark_optimize_smoke COMMAND benchmark_optimize --modes area,isometric ${data}/dragknob.off)
 set_tests_properties(benchmark_optimize_smoke PROPERTIES
                      PASS_REGULAR_EXPRESSION "dragknob.off \\| 161 \\|.*\\| isometric \\|.*\\| certified \\|")
