@@ -1,8 +1,9 @@
 // The applications on certified spherical maps, per mesh.
-// Point location on the map of the area optimizer: the time to build the locator (certificate
-// and AABB tree), then queries per millisecond by the tree, by the walk from the previous answer
-// along coherent directions (a latitude-longitude grid row by row, as a resampling onto an image
-// visits them), and by the walk from the previous answer in random order.
+// Point location on the map of the area optimizer: the time to build the locator (certificate,
+// AABB tree and cell grid), then queries per millisecond in random order without hint (the walk
+// from the face of the direction's cell), and with the previous answer as hint along coherent
+// directions (a latitude-longitude grid row by row, as a resampling onto an image visits them)
+// and in random order.
 // Then, on the nullspace map alone and on the area optimizer's: remeshing on the icosphere of
 // --level (Hausdorff distance to the mesh), spherical harmonics up to --degree (the distance
 // from the vertices to the expansion), and the texture layouts (inverted uv triangles).
@@ -42,8 +43,8 @@ double since(std::chrono::steady_clock::time_point t)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-// Queries per millisecond of locating every direction, with the walk from the previous answer
-// or with the tree; the number located is returned in `located`.
+// Queries per millisecond of locating every direction, with the previous answer as hint or
+// without; the number located is returned in `located`.
 double throughput(const Locator& locator, const std::vector<K::Vector_3>& directions, bool walk, std::size_t& located)
 {
   Locator::Location l;
@@ -130,7 +131,7 @@ int main(int argc, char** argv)
   for(std::size_t i = 0; i < queries; ++i) random.emplace_back(normal(generator), normal(generator), normal(generator));
   keep_freed_memory();
   std::vector<std::string> application_rows;
-  std::cout << "Point location on the area optimizer's map\n\n| mesh | faces | map | build s | tree queries/ms | walk, grid order queries/ms | walk, random order queries/ms | located |\n"
+  std::cout << "Point location on the area optimizer's map\n\n| mesh | faces | map | build s | no hint, random order queries/ms | hint, grid order queries/ms | hint, random order queries/ms | located |\n"
                "|---|---:|---|---:|---:|---:|---:|---:|" << std::endl;
   for(const std::string& file : files)
   {

@@ -38,13 +38,9 @@ int main(int argc, char** argv)
     return vm.count("help") ? EXIT_SUCCESS : EXIT_FAILURE;
   }
   Mapped_mesh a, b;
-  if(!read_and_map(files[0], optimize, a, error) || !read_and_map(files[1], optimize, b, error))
-  {
-    std::cerr << error << std::endl;
-    return EXIT_FAILURE;
-  }
-  const SMSP::Sphere_rotation rotation = sphere_rotation(a, b, landmark_file, error);
-  if(!rotation.is_valid())
+  SMSP::Sphere_rotation rotation;
+  if(!read_and_map(files[0], optimize, a, error) || !read_and_map(files[1], optimize, b, error)
+     || !sphere_rotation(a, b, landmark_file, rotation, error))
   {
     std::cerr << error << std::endl;
     return EXIT_FAILURE;

@@ -9,7 +9,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/surface_mesh_spherical_parameterization.h>
-#include "optimizer_choice.h"
+#include "mapped_mesh.h"
 #include "program_support.h"
 
 #include <cmath>
@@ -17,8 +17,6 @@
 #include <string>
 #include <vector>
 
-typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 namespace SMSP = CGAL::Surface_mesh_spherical_parameterization;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
@@ -56,20 +54,17 @@ int main(int argc, char** argv)
     return EXIT_FAILURE;
   }
 
-  Mesh mesh;
-  const SMSP::Validation_report input = SMSP::IO::read_triangle_mesh(files[0], mesh);
-  if(!input.is_valid())
+  Mapped_mesh mapped;
+  if(!read_and_map(files[0], optimize, mapped, error))
   {
-    std::cerr << files[0] << ": " << input.message << std::endl;
+    std::cerr << error << std::endl;
     return EXIT_FAILURE;
   }
-  auto sphere = mesh.add_property_map<Mesh::Vertex_index, K::Point_3>("v:smsp_sphere").first;
-  const SMSP::Parameterization_result map = parameterize_with_optimizer(mesh, sphere, optimize);
-  std::cout << "map: " << map.message << std::endl;
-  if(!map.is_valid()) return EXIT_FAILURE;
+  const Mesh& mesh = mapped.mesh;
+  const Sphere_map sphere = mapped.sphere;
   if(optimize != "none")
-    std::cout << "ln-area distortion: mean " << fixed(map.optimization.distortion.log_area.mean, 3) << ", max "
-              << fixed(map.optimization.distortion.log_area.max, 2) << std::endl;
+    std::cout << "ln-area distortion: mean " << fixed(mapped.result.optimization.distortion.log_area.mean, 3) << ", max "
+              << fixed(mapped.result.optimization.distortion.log_area.max, 2) << std::endl;
 
   Mesh icosphere, remeshed;
   const SMSP::Error_code made = SMSP::make_icosphere(level, icosphere, SMSP::memory_limit(limit));

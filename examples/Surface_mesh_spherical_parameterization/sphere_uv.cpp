@@ -5,7 +5,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/surface_mesh_spherical_parameterization.h>
-#include "optimizer_choice.h"
+#include "mapped_mesh.h"
 #include "program_support.h"
 
 #include <assimp/Exporter.hpp>
@@ -18,8 +18,6 @@
 #include <string>
 #include <vector>
 
-typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 namespace SMSP = CGAL::Surface_mesh_spherical_parameterization;
 
 namespace {
@@ -88,17 +86,14 @@ int main(int argc, char** argv)
     std::cerr << (error.empty() ? "" : error + "\n") << options;
     return vm.count("help") ? EXIT_SUCCESS : EXIT_FAILURE;
   }
-  Mesh mesh;
-  const SMSP::Validation_report input = SMSP::IO::read_triangle_mesh(files[0], mesh);
-  if(!input.is_valid())
+  Mapped_mesh mapped;
+  if(!read_and_map(files[0], optimize, mapped, error))
   {
-    std::cerr << files[0] << ": " << input.message << std::endl;
+    std::cerr << error << std::endl;
     return EXIT_FAILURE;
   }
-  auto sphere = mesh.add_property_map<Mesh::Vertex_index, K::Point_3>("v:smsp_sphere").first;
-  const SMSP::Parameterization_result map = parameterize_with_optimizer(mesh, sphere, optimize);
-  std::cout << "map: " << map.message << std::endl;
-  if(!map.is_valid()) return EXIT_FAILURE;
+  Mesh& mesh = mapped.mesh;
+  const Sphere_map sphere = mapped.sphere;
 
   auto uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
   const SMSP::Uv_report layout = SMSP::sphere_uv(

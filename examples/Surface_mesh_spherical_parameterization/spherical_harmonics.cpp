@@ -9,7 +9,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/surface_mesh_spherical_parameterization.h>
-#include "optimizer_choice.h"
+#include "mapped_mesh.h"
 #include "program_support.h"
 
 #include <cmath>
@@ -17,9 +17,6 @@
 #include <string>
 #include <vector>
 
-typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-typedef CGAL::Surface_mesh<K::Point_3> Mesh;
-typedef Mesh::Property_map<Mesh::Vertex_index, K::Point_3> Sphere_map;
 namespace SMSP = CGAL::Surface_mesh_spherical_parameterization;
 
 int main(int argc, char** argv)
@@ -41,17 +38,14 @@ int main(int argc, char** argv)
     std::cerr << (error.empty() ? degree > 1000 ? "the degree is at most 1000\n" : "" : error + "\n") << options;
     return vm.count("help") ? EXIT_SUCCESS : EXIT_FAILURE;
   }
-  Mesh mesh;
-  const SMSP::Validation_report input = SMSP::IO::read_triangle_mesh(files[0], mesh);
-  if(!input.is_valid())
+  Mapped_mesh mapped;
+  if(!read_and_map(files[0], optimize, mapped, error))
   {
-    std::cerr << files[0] << ": " << input.message << std::endl;
+    std::cerr << error << std::endl;
     return EXIT_FAILURE;
   }
-  Sphere_map sphere = mesh.add_property_map<Mesh::Vertex_index, K::Point_3>("v:smsp_sphere").first;
-  const SMSP::Parameterization_result map = parameterize_with_optimizer(mesh, sphere, optimize);
-  std::cout << "map: " << map.message << std::endl;
-  if(!map.is_valid()) return EXIT_FAILURE;
+  const Mesh& mesh = mapped.mesh;
+  const Sphere_map sphere = mapped.sphere;
 
   CGAL::Real_timer timer;
   timer.start();

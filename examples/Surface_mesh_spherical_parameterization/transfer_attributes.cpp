@@ -15,42 +15,6 @@
 
 namespace SMSP = CGAL::Surface_mesh_spherical_parameterization;
 
-namespace {
-
-// The table of `rows` rows of the same number of columns; false with the reason in `error`.
-bool read_table(const std::string& file, std::size_t rows, std::vector<Eigen::VectorXd>& table, std::string& error)
-{
-  std::ifstream in(file);
-  if(!in)
-  {
-    error = file + ": cannot open the file";
-    return false;
-  }
-  std::string line;
-  for(std::size_t row = 1; std::getline(in, line); ++row)
-  {
-    if(line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    std::istringstream fields(line);
-    std::vector<double> values;
-    for(double x; fields >> x;) values.push_back(x);
-    if(!fields.eof() || values.empty() || (!table.empty() && std::size_t(table[0].size()) != values.size()))
-    {
-      error = file + ", line " + std::to_string(row) + ": expected " +
-              (table.empty() ? std::string("numbers") : std::to_string(table[0].size()) + " numbers");
-      return false;
-    }
-    table.push_back(Eigen::Map<Eigen::VectorXd>(values.data(), Eigen::Index(values.size())));
-  }
-  if(table.size() != rows)
-  {
-    error = file + ": " + std::to_string(table.size()) + " rows, but mesh A has " + std::to_string(rows) + " vertices";
-    return false;
-  }
-  return true;
-}
-
-} // namespace
-
 int main(int argc, char** argv)
 {
   namespace po = boost::program_options;
@@ -72,18 +36,18 @@ int main(int argc, char** argv)
     return vm.count("help") ? EXIT_SUCCESS : EXIT_FAILURE;
   }
   Mapped_mesh a, b;
-  std::vector<Eigen::VectorXd> table;
-  if(!read_and_map(files[0], optimize, a, error)
-     || (!attribute_file.empty() && !read_table(attribute_file, num_vertices(a.mesh), table, error))
-     || !read_and_map(files[1], optimize, b, error))
+  std::vector<std::vector<double>> table;
+  SMSP::Sphere_rotation rotation;
+  if(!read_and_map(files[0], optimize, a, error) || (!attribute_file.empty() && !read_table(attribute_file, table, error))
+     || !read_and_map(files[1], optimize, b, error) || !sphere_rotation(a, b, landmark_file, rotation, error))
   {
     std::cerr << error << std::endl;
     return EXIT_FAILURE;
   }
-  const SMSP::Sphere_rotation rotation = sphere_rotation(a, b, landmark_file, error);
-  if(!rotation.is_valid())
+  if(!attribute_file.empty() && table.size() != num_vertices(a.mesh))
   {
-    std::cerr << error << std::endl;
+    std::cerr << attribute_file << ": " << table.size() << " rows, but mesh A has " << num_vertices(a.mesh)
+              << " vertices" << std::endl;
     return EXIT_FAILURE;
   }
 
@@ -100,7 +64,8 @@ int main(int argc, char** argv)
     }
   }
   else
-    for(Mesh::Vertex_index v : vertices(a.mesh)) values_a[v] = table[v.idx()];
+    for(Mesh::Vertex_index v : vertices(a.mesh))
+      values_a[v] = Eigen::Map<const Eigen::VectorXd>(table[v.idx()].data(), Eigen::Index(table[v.idx()].size()));
   auto values_b = b.mesh.add_property_map<Mesh::Vertex_index, Eigen::VectorXd>("v:values").first;
   const SMSP::Error_code transferred =
     SMSP::transfer_attribute(a.mesh, a.sphere, values_a, b.mesh, b.sphere, rotation, values_b);
@@ -126,10 +91,10 @@ int main(int argc, char** argv)
     }
   }
   else
-    for(Eigen::Index k = 0; k < table[0].size(); ++k)
+    for(std::size_t k = 0; k < table[0].size(); ++k)
     {
       auto column = out.add_property_map<Mesh::Vertex_index, double>("v:attribute_" + std::to_string(k)).first;
-      for(Mesh::Vertex_index v : vertices(out)) column[v] = values_b[v][k];
+      for(Mesh::Vertex_index v : vertices(out)) column[v] = values_b[v][Eigen::Index(k)];
     }
   if(!CGAL::IO::write_PLY(files[2], out, CGAL::parameters::stream_precision(17)))
   {

@@ -71,14 +71,14 @@ struct Sphere_location
 /// each, exactly (orientation predicates about the origin), and its barycentric coordinates.
 ///
 /// Construction certifies the map (`certify_spherical_embedding()`) and, if it is bijective,
-/// builds an AABB tree over the chord triangles. A direction d lies in the spherical triangle
-/// (a, b, c) exactly when the three orientations of (O, a, b, d), (O, b, c, d) and (O, c, a, d)
-/// are not negative, which is also when the ray from the origin in the direction meets the
-/// face's chord triangle: `locate()` asks the tree for such a triangle and confirms it by those
-/// predicates;
-/// `locate()` with a hint face walks instead, crossing each time an edge whose great circle
-/// separates the face from d, which is faster for queries that follow one another (a
-/// resampling in order), and falls back to the tree if the walk takes too long.
+/// builds an AABB tree over the chord triangles and a grid of cells on the faces of the cube
+/// (about one cell per face of the map), each with a face of the map near its centre. A
+/// direction d lies in the spherical triangle (a, b, c) exactly when the three orientations of
+/// (O, a, b, d), (O, b, c, d) and (O, c, a, d) are not negative. `locate()` walks to such a
+/// face, crossing each time an edge whose great circle separates the face from d: from the face
+/// of d's cell, or from a hint face (faster for queries that follow one another, as in a
+/// resampling in order). A walk that takes too long hands over to the tree, which finds a chord
+/// triangle that the ray from the origin along d meets, confirmed by the same predicates.
 ///
 /// The mesh and the sphere map are referred to, not copied: they must outlive the locator and
 /// stay unchanged.
@@ -113,6 +113,19 @@ public:
     }
     m_tree.insert(m_triangles.cbegin(), m_triangles.cend());
     m_tree.build();
+    // The grid, cell after cell in rows, each cell's face found by a walk from the one before.
+    m_grid = std::size_t(std::ceil(std::sqrt(double(m_faces.size()) / 6)));
+    m_cells.reserve(6 * m_grid * m_grid);
+    Location l;
+    locate_by_tree(K::Vector_3(1, 0, 0), l);
+    for(int cube_face = 0; cube_face < 6; ++cube_face)
+      for(std::size_t j = 0; j < m_grid; ++j)
+        for(std::size_t i = 0; i < m_grid; ++i)
+        {
+          const K::Vector_3 centre = cell_centre(cube_face, i, j);
+          if(!walk(centre, l.face, l, nullptr)) locate_by_tree(centre, l);
+          m_cells.push_back(l.face);
+        }
   }
 
   /// `OK` if the map is certified bijective, else `ERROR_NOT_BIJECTIVE` (and `locate()`
@@ -122,22 +135,14 @@ public:
   /// the certificate of the map.
   const Certificate& certificate() const { return m_certificate; }
 
-  /// locates the direction (x, y, z), of any non-zero length, with the AABB tree. Returns
-  /// `false` if the map is not certified or the direction is zero or not finite.
+  /// locates the direction (x, y, z), of any non-zero length, by a walk from the face of its
+  /// grid cell. Returns `false` if the map is not certified or the direction is zero or not
+  /// finite.
   bool locate(double x, double y, double z, Location& location) const
   {
     if(status() != OK || !internal::is_direction(x, y, z)) return false;
     const K::Vector_3 d(x, y, z);
-    const K::Ray_3 ray(K::Point_3(ORIGIN), d);
-    // The ray meets a chord triangle exactly when d is in the closed cone of its face, so the
-    // first triangle found holds d; the others are asked only if the predicates disagree.
-    const auto hit = m_tree.any_intersected_primitive(ray);
-    if(hit && contains(m_faces[std::size_t(*hit - m_triangles.cbegin())], d, location)) return true;
-    std::vector<typename Tree::Primitive_id> hits;
-    m_tree.all_intersected_primitives(ray, std::back_inserter(hits));
-    for(const auto& id : hits)
-      if(contains(m_faces[std::size_t(id - m_triangles.cbegin())], d, location)) return true;
-    return false;
+    return walk(d, m_cells[cell(d)], location, nullptr) || locate_by_tree(d, location);
   }
 
   /// locates the direction (x, y, z) by walking from the face `hint`. Returns `false` as
@@ -148,27 +153,7 @@ public:
   {
     if(status() != OK || !internal::is_direction(x, y, z)) return false;
     const K::Vector_3 d(x, y, z);
-    face_descriptor f = hint;
-    // On a sphere a walk can circle; past this many faces the tree answers.
-    const std::size_t limit = 4 * std::size_t(std::sqrt(double(m_faces.size()))) + 64;
-    for(std::size_t step = 0; step < limit; ++step)
-    {
-      halfedge_descriptor h = halfedge(f, m_tm), out = h;
-      bool inside = true;
-      // The edges are tried from a different one at each step, so that the walk does not
-      // cycle on a degenerate configuration.
-      for(std::size_t k = 0; k < step % 3; ++k) out = next(out, m_tm);
-      for(int k = 0; k < 3; ++k, out = next(out, m_tm))
-        if(orient(point(source(out, m_tm)), point(target(out, m_tm)), d) == NEGATIVE)
-        {
-          f = face(opposite(out, m_tm), m_tm);
-          inside = false;
-          if(steps) ++*steps;
-          break;
-        }
-      if(inside) return contains(f, d, location);
-    }
-    return locate(x, y, z, location);
+    return walk(d, hint, location, steps) || locate_by_tree(d, location);
   }
 
   /// the value at `location` of a per-vertex attribute of an arithmetic type (`double`, an
@@ -197,6 +182,71 @@ private:
   {
     const auto& p = get(m_spm, v);
     return K::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+
+  // The face that holds d, by the tree: the ray meets a chord triangle exactly when d is in the
+  // closed cone of its face, so the first triangle found holds d; the others are asked only if
+  // the predicates disagree.
+  bool locate_by_tree(const K::Vector_3& d, Location& location) const
+  {
+    const K::Ray_3 ray(K::Point_3(ORIGIN), d);
+    const auto hit = m_tree.any_intersected_primitive(ray);
+    if(hit && contains(m_faces[std::size_t(*hit - m_triangles.cbegin())], d, location)) return true;
+    std::vector<typename Tree::Primitive_id> hits;
+    m_tree.all_intersected_primitives(ray, std::back_inserter(hits));
+    for(const auto& id : hits)
+      if(contains(m_faces[std::size_t(id - m_triangles.cbegin())], d, location)) return true;
+    return false;
+  }
+
+  // The walk from `f` to the face that holds d; false if it takes more steps than a walk across
+  // the map should (on a sphere a walk can circle).
+  bool walk(const K::Vector_3& d, face_descriptor f, Location& location, std::size_t* steps) const
+  {
+    const std::size_t limit = 4 * std::size_t(std::sqrt(double(m_faces.size()))) + 64;
+    for(std::size_t step = 0; step < limit; ++step)
+    {
+      halfedge_descriptor out = halfedge(f, m_tm);
+      bool inside = true;
+      // The edges are tried from a different one at each step, so that the walk does not
+      // cycle on a degenerate configuration.
+      for(std::size_t k = 0; k < step % 3; ++k) out = next(out, m_tm);
+      for(int k = 0; k < 3; ++k, out = next(out, m_tm))
+        if(orient(point(source(out, m_tm)), point(target(out, m_tm)), d) == NEGATIVE)
+        {
+          f = face(opposite(out, m_tm), m_tm);
+          inside = false;
+          if(steps) ++*steps;
+          break;
+        }
+      if(inside) return contains(f, d, location);
+    }
+    return false;
+  }
+
+  // The grid: on cube face c (axis c % 3, positive for c < 3), cell (i, j) of m_grid x m_grid
+  // in the gnomonic coordinates of the two other axes.
+  K::Vector_3 cell_centre(int c, std::size_t i, std::size_t j) const
+  {
+    double d[3];
+    d[c % 3] = c < 3 ? 1 : -1;
+    d[(c + 1) % 3] = 2 * (double(i) + 0.5) / double(m_grid) - 1;
+    d[(c + 2) % 3] = 2 * (double(j) + 0.5) / double(m_grid) - 1;
+    return K::Vector_3(d[0], d[1], d[2]);
+  }
+
+  std::size_t cell(const K::Vector_3& d) const
+  {
+    const double v[3] = {d.x(), d.y(), d.z()};
+    int axis = 0;
+    for(int k = 1; k < 3; ++k)
+      if(std::abs(v[k]) > std::abs(v[axis])) axis = k;
+    const double depth = std::abs(v[axis]);
+    auto index = [this](double s) {
+      return (std::min)(m_grid - 1, std::size_t((std::max)(0., (s + 1) / 2 * double(m_grid))));
+    };
+    const int c = v[axis] >= 0 ? axis : axis + 3;
+    return (std::size_t(c) * m_grid + index(v[(axis + 2) % 3] / depth)) * m_grid + index(v[(axis + 1) % 3] / depth);
   }
 
   // Exact orientation of (O, a, b, O + d).
@@ -243,6 +293,8 @@ private:
   std::vector<face_descriptor> m_faces;
   std::vector<K::Triangle_3> m_triangles;
   Tree m_tree;
+  std::size_t m_grid = 0;                // cells per side of a cube face
+  std::vector<face_descriptor> m_cells;  // a face near the centre of each cell
 };
 
 } // namespace Surface_mesh_spherical_parameterization
