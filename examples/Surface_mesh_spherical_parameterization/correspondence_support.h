@@ -5,6 +5,8 @@
 
 #include "mapped_mesh.h"
 
+#include <CGAL/Surface_mesh_spherical_parameterization/sphere_correspondence.h>
+
 #include <cmath>
 #include <fstream>
 #include <iostream>

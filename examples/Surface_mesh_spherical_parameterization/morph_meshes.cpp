@@ -8,6 +8,8 @@
 #include "png_render.h"
 #include "program_support.h"
 
+#include <CGAL/Surface_mesh_spherical_parameterization/make_icosphere.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/resample_on_sphere.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <cstdio>

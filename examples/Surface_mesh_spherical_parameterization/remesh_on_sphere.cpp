@@ -8,7 +8,8 @@
 #include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
-#include <CGAL/surface_mesh_spherical_parameterization.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/make_icosphere.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/resample_on_sphere.h>
 #include "mapped_mesh.h"
 #include "program_support.h"
 
@@ -62,9 +63,6 @@ int main(int argc, char** argv)
   }
   const Mesh& mesh = mapped.mesh;
   const Sphere_map sphere = mapped.sphere;
-  if(optimize != "none")
-    std::cout << "ln-area distortion: mean " << fixed(mapped.result.optimization.distortion.log_area.mean, 3) << ", max "
-              << fixed(mapped.result.optimization.distortion.log_area.max, 2) << std::endl;
 
   Mesh icosphere, remeshed;
   const SMSP::Error_code made = SMSP::make_icosphere(level, icosphere, SMSP::memory_limit(limit));

@@ -4,7 +4,7 @@
 //   sphere_uv [--layout cube|equirectangular] [--optimize none|area|isometric] IN OUT.obj
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/surface_mesh_spherical_parameterization.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/sphere_uv.h>
 #include "mapped_mesh.h"
 #include "program_support.h"
 

@@ -8,7 +8,7 @@
 #include <CGAL/Real_timer.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
-#include <CGAL/surface_mesh_spherical_parameterization.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/spherical_harmonics.h>
 #include "mapped_mesh.h"
 #include "program_support.h"
 

@@ -148,6 +148,10 @@ inline bool cube_tile(int face, const Uv_vec& d, std::array<double, 2>& st)
 /// \tparam HalfedgeUvMap a model of `WritablePropertyMap` from halfedges to a 2D point type
 ///         constructible from two `double`
 ///
+/// \param tm the mesh
+/// \param spm its spherical map, certified bijective
+/// \param layout the layout of the texture square
+/// \param uvm receives the uv of each corner, at the halfedge whose target is its vertex
 /// \param np an optional sequence of named parameters among:
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{north_pole}

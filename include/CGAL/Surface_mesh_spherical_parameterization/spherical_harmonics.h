@@ -124,6 +124,10 @@ struct Spherical_harmonic_expansion
 /// \tparam TriangleMesh a model of `FaceListGraph`
 /// \tparam VertexSphereMap a model of `ReadablePropertyMap` from vertices to points
 ///
+/// \param tm the mesh
+/// \param spm its spherical map, certified bijective
+/// \param degree the largest degree L
+/// \param expansion receives the coefficients
 /// \param np an optional sequence of named parameters among:
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{vertex_point_map}
