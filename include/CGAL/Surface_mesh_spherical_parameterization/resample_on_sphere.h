@@ -103,10 +103,12 @@ Resampling_report resample_on_sphere(const TriangleMesh& tm, VertexSphereMap spm
                                      OutputMesh& out, const NamedParameters& np = parameters::default_values())
 {
   typedef boost::graph_traits<SamplingMesh> SGT;
+  typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
   typedef Sphere_point_location<TriangleMesh, VertexSphereMap> Locator;
+  const face_descriptor no_face = boost::graph_traits<TriangleMesh>::null_face();
 
-  const std::size_t limit =
-    parameters::choose_parameter(parameters::get_parameter(np, smsp_np::memory_limit), std::numeric_limits<std::size_t>::max());
+  const std::size_t limit = parameters::choose_parameter(parameters::get_parameter(np, smsp_np::memory_limit),
+                                                         std::numeric_limits<std::size_t>::max());
   const std::size_t n = num_vertices(sampling);
   if(n == 0 || num_faces(sampling) == 0 || !is_triangle_mesh(sampling))
     return internal::resampling_failure(ERROR_INVALID_PARAMETER, "the sampling mesh is empty or not a triangle mesh");
@@ -139,7 +141,7 @@ Resampling_report resample_on_sphere(const TriangleMesh& tm, VertexSphereMap spm
     // direction: a few steps each, instead of a tree query.
     const auto vim = get_initialized_vertex_index_map(sampling);
     std::vector<Output_point> points(n);
-    std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor> found(n, boost::graph_traits<TriangleMesh>::null_face());
+    std::vector<face_descriptor> found(n, no_face);
     std::vector<typename SGT::vertex_descriptor> queue;
     std::vector<char> queued(n, 0);
     queue.reserve(n);
@@ -155,12 +157,11 @@ Resampling_report resample_on_sphere(const TriangleMesh& tm, VertexSphereMap spm
         const auto& d = get(directions, v);
         const double x = CGAL::to_double(d.x()), y = CGAL::to_double(d.y()), z = CGAL::to_double(d.z());
         typename Locator::Location where;
-        typename boost::graph_traits<TriangleMesh>::face_descriptor hint = boost::graph_traits<TriangleMesh>::null_face();
+        face_descriptor hint = no_face;
         for(typename SGT::vertex_descriptor w : vertices_around_target(halfedge(v, sampling), sampling))
-          if(found[get(vim, w)] != boost::graph_traits<TriangleMesh>::null_face()) hint = found[get(vim, w)];
-        const bool located = hint == boost::graph_traits<TriangleMesh>::null_face()
-                               ? locator.locate(x, y, z, where)
-                               : locator.locate(x, y, z, hint, where, &walk_steps);
+          if(found[get(vim, w)] != no_face) hint = found[get(vim, w)];
+        const bool located =
+          hint == no_face ? locator.locate(x, y, z, where) : locator.locate(x, y, z, hint, where, &walk_steps);
         CGAL_assertion(located);  // the map is certified and the direction checked
         CGAL_USE(located);
         found[get(vim, v)] = where.face;
