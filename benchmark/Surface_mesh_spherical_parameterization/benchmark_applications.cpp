@@ -14,7 +14,6 @@
 // else the bundled ones.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/surface_mesh_spherical_parameterization.h>
@@ -60,9 +59,7 @@ double throughput(const Locator& locator, const std::vector<K::Vector_3>& direct
 void applications_row(std::ostream& out, const std::string& name, const Mesh& mesh, Sphere_map sphere, const std::string& map_name,
                       std::size_t level, std::size_t degree)
 {
-  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(mesh);
-  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin())
-                                    + CGAL::square(box.zmax() - box.zmin()));
+  const double diagonal = bounding_box_diagonal(mesh);
   auto start = std::chrono::steady_clock::now();
   Mesh sampling, remeshed;
   SMSP::make_icosphere(level, sampling);

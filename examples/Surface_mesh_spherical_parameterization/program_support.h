@@ -4,8 +4,11 @@
 
 #include <CGAL/Surface_mesh_spherical_parameterization/weights.h>
 
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+
 #include <boost/program_options.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -50,6 +53,15 @@ inline bool weight_type_from_name(const std::string& name, CGAL::Surface_mesh_sp
       return true;
     }
   return false;
+}
+
+// The length of the diagonal of the mesh's bounding box: the scale of distances in the reports.
+template <typename TriangleMesh>
+double bounding_box_diagonal(const TriangleMesh& mesh)
+{
+  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(mesh);
+  return std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin())
+                   + CGAL::square(box.zmax() - box.zmin()));
 }
 
 // x with `digits` decimals, or in scientific notation from 10^5.

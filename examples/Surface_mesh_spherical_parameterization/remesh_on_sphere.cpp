@@ -4,7 +4,6 @@
 //
 //   remesh_on_sphere [--level K] [--optimize none|area|isometric] [--max-memory MB] IN OUT
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -79,9 +78,7 @@ int main(int argc, char** argv)
     std::cerr << files[1] << ": cannot write the file" << std::endl;
     return EXIT_FAILURE;
   }
-  const CGAL::Bbox_3 box = PMP::bbox(mesh);
-  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin())
-                                    + CGAL::square(box.zmax() - box.zmin()));
+  const double diagonal = bounding_box_diagonal(mesh);
   const double hausdorff = PMP::bounded_error_symmetric_Hausdorff_distance<CGAL::Sequential_tag>(mesh, remeshed, 1e-4 * diagonal);
   std::cout << "remeshed: " << resampled.vertices << " vertices, " << resampled.faces << " faces" << std::endl
             << "hausdorff: " << hausdorff << " (" << fixed(100 * hausdorff / diagonal, 3)

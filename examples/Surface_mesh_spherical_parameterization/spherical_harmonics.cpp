@@ -4,7 +4,6 @@
 //
 //   spherical_harmonics [--degree L] [--optimize none|area|isometric] [--output OUT] IN
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Real_timer.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -53,9 +52,7 @@ int main(int argc, char** argv)
   SMSP::spherical_harmonic_expansion(mesh, sphere, degree, expansion);
   const std::vector<SMSP::Reconstruction_error> errors = SMSP::reconstruction_errors(mesh, sphere, mesh.points(), expansion);
   timer.stop();
-  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(mesh);
-  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin())
-                                    + CGAL::square(box.zmax() - box.zmin()));
+  const double diagonal = bounding_box_diagonal(mesh);
   std::cout << (degree + 1) * (degree + 1) << " harmonics in " << fixed(timer.time(), 2) << " s; distance from the "
             << mesh.number_of_vertices() << " vertices, in % of the bounding box diagonal:" << std::endl
             << std::endl
