@@ -10,8 +10,6 @@ target_link_libraries(spherical_parameterize PRIVATE Surface_mesh_spherical_para
 
 create_single_source_cgal_program("parameterize_sphere.cpp")
 target_link_libraries(parameterize_sphere PRIVATE Surface_mesh_spherical_parameterization)
-create_single_source_cgal_program("optimize_sphere.cpp")
-target_link_libraries(optimize_sphere PRIVATE Surface_mesh_spherical_parameterization)
 # The application examples share the mapping, compiled once: they instantiate only their
 # application, not the solvers.
 add_library(smsp_mapped_mesh STATIC mapped_mesh.cpp)
@@ -23,7 +21,7 @@ target_link_libraries(spherical_harmonics PRIVATE smsp_mapped_mesh Boost::progra
 create_single_source_cgal_program("transfer_attributes.cpp" NO_TESTING)
 target_link_libraries(transfer_attributes PRIVATE smsp_mapped_mesh Boost::program_options)
 create_single_source_cgal_program("locate_on_sphere.cpp")
-target_link_libraries(locate_on_sphere PRIVATE Surface_mesh_spherical_parameterization)
+target_link_libraries(locate_on_sphere PRIVATE smsp_mapped_mesh)
 
 # Texture coordinates written as OBJ with `vt` through Assimp (CGAL's OBJ writer has no `vt`).
 find_package(assimp CONFIG QUIET)

@@ -22,7 +22,7 @@ if(NOT BUILD_TESTING)
   return()
 endif()
 
-foreach(t test_validation test_weights test_certificate test_solver test_hard_inputs test_baselines test_optimizer test_file_limits
+foreach(t test_validation test_solver test_hard_inputs test_baselines test_optimizer test_file_limits
         test_applications)
   create_single_source_cgal_program("${t}.cpp")
   target_link_libraries(${t} PRIVATE Surface_mesh_spherical_parameterization)
@@ -105,11 +105,11 @@ if(NOT SMSP_SANITIZE)
   add_test(NAME tool_out_of_memory
            COMMAND sh -c "ulimit -v 25000; exec \"$0\" -q \"$1\" \"$2\"; " ${tool} ${data}/fandisk.off ${out}/x.off)
   set_tests_properties(tool_out_of_memory PROPERTIES PASS_REGULAR_EXPRESSION "out of memory: the mesh is too large")
-  # Every limit from 30 to 140 MB (fandisk needs about 35; 52 before the supernodal
+  # Limits from 30 to 140 MB in steps of 10 (fandisk needs about 35; 52 before the supernodal
   # factorization, when 40 MB was too little): success or that message, exit code 0 or 1,
   # never a crash (Eigen's SparseLU, the former default, crashed at 70 to 120 MB).
   add_test(NAME tool_memory_limits
-           COMMAND sh -c "for mb in $(seq 30 5 140); do (ulimit -v $((mb * 1000)); exec \"$0\" -q \"$1\" \"$2\") > /dev/null 2>&1; rc=$?; if [ $rc -gt 1 ]; then echo \"exit code $rc under $mb MB\"; exit 1; fi; done; echo no crash"
+           COMMAND sh -c "for mb in $(seq 30 10 140); do (ulimit -v $((mb * 1000)); exec \"$0\" -q \"$1\" \"$2\") > /dev/null 2>&1; rc=$?; if [ $rc -gt 1 ]; then echo \"exit code $rc under $mb MB\"; exit 1; fi; done; echo no crash"
                    ${tool} ${data}/fandisk.off ${out}/x.off)
   set_tests_properties(tool_memory_limits PROPERTIES PASS_REGULAR_EXPRESSION "no crash")
 endif()

@@ -1,11 +1,15 @@
-// Every error code of the input path, on bundled files, on files mutated from a bundled
-// mesh, on meshes built in memory, and on ../shared/meshes/bad when it is present.
+// The input and the certificate, each on bundled files, on files mutated from a bundled mesh and
+// on meshes built in memory:
+// - validation: every error code of the input path (and ../shared/meshes/bad when present);
+// - weights: values computed by hand on a small mesh, and the policy for non-positive ones;
+// - certificate: yes on valid embeddings and no on each kind of invalid one.
 #include "test_support.h"
 
 #include <CGAL/surface_mesh_spherical_parameterization.h>
 #include <CGAL/boost/graph/generators.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
+#include <cmath>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -33,7 +37,7 @@ static std::string scratch(const std::string& name, const std::string& text)
   return name;
 }
 
-int main()
+static void check_validation()
 {
   std::ifstream in("data/dragknob.off");
   std::stringstream buffer;
@@ -218,5 +222,191 @@ int main()
     }
     expect_file(shared + "/horse.off", SMSP::OK);  // inward-oriented faces are valid input
   }
+}
+
+static bool near(double a, double b) { return std::abs(a - b) <= 1e-12 * (1 + std::abs(b)); }
+
+static void check_weights()
+{
+  // The corner tetrahedron O=(0,0,0), A=(1,0,0), B=(0,1,0), C=(0,0,1), outward faces.
+  Mesh m;
+  const auto O = m.add_vertex(Point_3(0, 0, 0)), A = m.add_vertex(Point_3(1, 0, 0)),
+             B = m.add_vertex(Point_3(0, 1, 0)), C = m.add_vertex(Point_3(0, 0, 1));
+  m.add_face(O, B, A);
+  m.add_face(O, A, C);
+  m.add_face(O, C, B);
+  m.add_face(A, B, C);
+  SMSP_CHECK(SMSP::validate_triangle_mesh(m).is_valid(), "corner tetrahedron is valid");
+  auto edge_of = [&](Mesh::Vertex_index u, Mesh::Vertex_index v) { return m.edge(m.halfedge(u, v)); };
+  const auto OA = edge_of(O, A), AB = edge_of(A, B);
+  auto wm = m.add_property_map<Mesh::Edge_index, double>("e:w", 0.).first;
+  const double s3 = std::sqrt(3.);
+
+  // Cotangent, by hand: OA is opposite 45 degrees at B and at C: (1 + 1)/2 = 1.
+  // AB is opposite 90 degrees at O and 60 degrees at C: (0 + 1/sqrt 3)/2. Nothing is negative.
+  SMSP::Weights_report r = SMSP::compute_edge_weights(m, m.points(), wm, SMSP::Weight_type::COTANGENT, 0.);
+  SMSP_CHECK(near(wm[OA], 1.), "cotangent OA = " << wm[OA]);
+  SMSP_CHECK(near(wm[AB], 0.5 / s3), "cotangent AB = " << wm[AB]);
+  SMSP_CHECK(r.replaced == 0 && r.status == SMSP::OK, "no cotangent weight replaced");
+
+  // Inverse length: |OA| = 1, |AB| = sqrt 2.
+  SMSP::compute_edge_weights(m, m.points(), wm, SMSP::Weight_type::INVERSE_LENGTH);
+  SMSP_CHECK(near(wm[OA], 1.) && near(wm[AB], 1. / std::sqrt(2.)), "inverse length " << wm[OA] << " " << wm[AB]);
+
+  // Authalic: chi_OA uses the angles at A (45, 45): 2 / 1; chi_AO the angles at O (90, 90): 0;
+  // symmetrized 1. AB: the angles at B are 45 and 60 degrees, so chi_AB = (1 + 1/sqrt 3) / 2
+  // (|AB|^2 = 2), and chi_BA is the same by symmetry.
+  SMSP::compute_edge_weights(m, m.points(), wm, SMSP::Weight_type::AUTHALIC);
+  SMSP_CHECK(near(wm[OA], 1.), "authalic OA = " << wm[OA]);
+  SMSP_CHECK(near(wm[AB], (1 + 1 / s3) / 2), "authalic AB = " << wm[AB]);
+
+  SMSP::compute_edge_weights(m, m.points(), wm, SMSP::Weight_type::TUTTE);
+  SMSP_CHECK(wm[OA] == 1. && wm[AB] == 1., "tutte");
+
+  // An obtuse pair: the flat bipyramid over a long thin triangle gives a negative cotangent
+  // weight, replaced by the floor (1e-2 times the mean positive weight).
+  Mesh flat;
+  const auto p = flat.add_vertex(Point_3(-1, 0, 0)), q = flat.add_vertex(Point_3(1, 0, 0)),
+             t = flat.add_vertex(Point_3(0, 0.1, 0)), n = flat.add_vertex(Point_3(0, 0, 0.1)),
+             s = flat.add_vertex(Point_3(0, 0, -0.1));
+  flat.add_face(p, q, n);
+  flat.add_face(q, t, n);
+  flat.add_face(t, p, n);
+  flat.add_face(q, p, s);
+  flat.add_face(t, q, s);
+  flat.add_face(p, t, s);
+  auto fw = flat.add_property_map<Mesh::Edge_index, double>("e:w", 0.).first;
+  SMSP::Weights_report raw = SMSP::compute_edge_weights(flat, flat.points(), fw, SMSP::Cotangent_weights(), -1e300);
+  const double pq = fw[flat.edge(flat.halfedge(p, q))];
+  SMSP_CHECK(pq < 0 && raw.replaced == 0, "edge pq has a negative cotangent weight " << pq);
+  r = SMSP::compute_edge_weights(flat, flat.points(), fw, SMSP::Weight_type::COTANGENT);
+  SMSP_CHECK(r.replaced >= 1 && r.floor > 0 && fw[flat.edge(flat.halfedge(p, q))] == r.floor,
+             "negative weight replaced by the floor: " << r.replaced << " edges, floor " << r.floor);
+  SMSP_CHECK(r.min_weight > 0, "all weights positive after the policy");
+
+  // User weights must be finite and positive.
+  fw[flat.edge(flat.halfedge(p, q))] = -1;
+  SMSP_CHECK(SMSP::check_edge_weights(flat, fw).status == SMSP::ERROR_INVALID_WEIGHTS, "negative user weight");
+  fw[flat.edge(flat.halfedge(p, q))] = std::numeric_limits<double>::quiet_NaN();
+  SMSP_CHECK(SMSP::check_edge_weights(flat, fw).status == SMSP::ERROR_INVALID_WEIGHTS, "NaN user weight");
+  auto spm = flat.add_property_map<Mesh::Vertex_index, Point_3>("v:s").first;
+  SMSP_CHECK(SMSP::parameterize(flat, spm, SMSP::user_edge_weights(fw)).status == SMSP::ERROR_INVALID_WEIGHTS,
+             "parameterize refuses invalid user weights");
+  for(auto e : edges(flat)) fw[e] = 2.;
+  const SMSP::Parameterization_result ok = SMSP::parameterize(flat, spm, SMSP::user_edge_weights(fw));
+  SMSP_CHECK(ok.is_valid(), "user weights: " << ok.message);
+}
+
+typedef Mesh::Vertex_index V;
+
+// A bipyramid over a k-gon whose equator vertices sit at angles 2 pi w j / k: a sphere covered
+// w times when w > 1 (every face still spans less than 180 degrees).
+static Mesh bipyramid(int k, int w)
+{
+  Mesh m;
+  std::vector<V> e;
+  for(int j = 0; j < k; ++j)
+  {
+    const double a = 2 * 3.14159265358979323846 * w * j / k;
+    e.push_back(m.add_vertex(Point_3(std::cos(a), std::sin(a), 0)));
+  }
+  const V n = m.add_vertex(Point_3(0, 0, 1)), s = m.add_vertex(Point_3(0, 0, -1));
+  for(int j = 0; j < k; ++j)
+  {
+    m.add_face(n, e[j], e[(j + 1) % k]);
+    m.add_face(s, e[(j + 1) % k], e[j]);
+  }
+  return m;
+}
+
+static void check_certificate()
+{
+  // Yes: an icosahedron on the sphere, and the same scaled per vertex by positive factors.
+  Mesh ico;
+  CGAL::make_icosahedron(ico, Point_3(0, 0, 0), 1.);
+  SMSP::Certificate c = SMSP::certify_spherical_embedding(ico, ico.points());
+  SMSP_CHECK(c.is_bijective && c.positive == 20 && c.degree == 1, "icosahedron: " << c.verdict());
+  Mesh scaled = ico;
+  double f = 1e-300;
+  for(V v : vertices(scaled)) { const Point_3 p = scaled.point(v); scaled.point(v) = Point_3(f * p.x(), f * p.y(), f * p.z()); f *= 1e50; }
+  c = SMSP::certify_spherical_embedding(scaled, scaled.points());
+  SMSP_CHECK(c.is_bijective, "per-vertex scaling from 1e-300 to 1e+250 keeps the verdict: " << c.verdict());
+  Mesh once = bipyramid(6, 1);
+  SMSP_CHECK(SMSP::certify_spherical_embedding(once, once.points()).is_bijective, "hexagonal bipyramid");
+
+  // No: a degree-2 cover with every face positive.
+  Mesh twice = bipyramid(7, 2);
+  c = SMSP::certify_spherical_embedding(twice, twice.points());
+  SMSP_CHECK(!c.is_bijective && c.negative == 0 && c.degenerate == 0 && c.degree == 2, "double cover: " << c.verdict());
+
+  // No: one flipped face. Move a vertex of a fine mesh just across the opposite edge of one face.
+  {
+    Mesh sphere;
+    CGAL::make_icosahedron(sphere, Point_3(0, 0, 0), 1.);
+    auto h = halfedge(*faces(sphere).begin(), sphere);
+    const V v = target(h, sphere), a = target(next(h, sphere), sphere), b = source(h, sphere);
+    const Point_3 pa = sphere.point(a), pb = sphere.point(b), pv = sphere.point(v);
+    const Point_3 mid((pa.x() + pb.x()) / 2, (pa.y() + pb.y()) / 2, (pa.z() + pb.z()) / 2);
+    sphere.point(v) = Point_3(mid.x() + 0.05 * (mid.x() - pv.x()), mid.y() + 0.05 * (mid.y() - pv.y()),
+                              mid.z() + 0.05 * (mid.z() - pv.z()));
+    c = SMSP::certify_spherical_embedding(sphere, sphere.points());
+    SMSP_CHECK(!c.is_bijective && c.negative == 1, "one flipped face: " << c.verdict());
+  }
+
+  // No: a degenerate face (a vertex at the same position as its neighbour).
+  {
+    Mesh d = ico;
+    auto h = *halfedges(d).begin();
+    d.point(target(h, d)) = d.point(source(h, d));
+    c = SMSP::certify_spherical_embedding(d, d.points());
+    SMSP_CHECK(!c.is_bijective && c.degenerate >= 2, "coincident neighbours: " << c.verdict());
+  }
+
+  // No: everywhere inverted (a mirror image).
+  {
+    Mesh mirror = ico;
+    for(V v : vertices(mirror)) { const Point_3 p = mirror.point(v); mirror.point(v) = Point_3(-p.x(), p.y(), p.z()); }
+    c = SMSP::certify_spherical_embedding(mirror, mirror.points());
+    SMSP_CHECK(!c.is_bijective && c.negative == 20 && c.degree == -1, "mirror: " << c.verdict());
+  }
+
+  // No: two non-adjacent vertices at the same position (octahedron poles).
+  {
+    Mesh oct = bipyramid(4, 1);
+    V n(4), s(5);
+    oct.point(s) = oct.point(n);
+    c = SMSP::certify_spherical_embedding(oct, oct.points());
+    SMSP_CHECK(!c.is_bijective, "two vertices at one position: " << c.verdict());
+  }
+
+  // No: positions at the origin or not finite.
+  {
+    Mesh bad = ico;
+    bad.point(*vertices(bad).begin()) = Point_3(0, 0, 0);
+    c = SMSP::certify_spherical_embedding(bad, bad.points());
+    SMSP_CHECK(!c.is_bijective && c.invalid_positions == 1, "vertex at the origin: " << c.verdict());
+    bad.point(*vertices(bad).begin()) = Point_3(std::numeric_limits<double>::infinity(), 0, 0);
+    SMSP_CHECK(!SMSP::certify_spherical_embedding(bad, bad.points()).is_bijective, "infinite position");
+  }
+
+  // A sliver that a double determinant gets wrong: three points 1e-17 apart on a great circle.
+  {
+    Mesh t;
+    const V a = t.add_vertex(Point_3(1, 0, 0)), b = t.add_vertex(Point_3(1, 1e-17, 0)),
+            cc = t.add_vertex(Point_3(1, 2e-17, 0)), d = t.add_vertex(Point_3(-1, 0, 1));
+    t.add_face(a, b, cc);
+    t.add_face(a, d, b);
+    t.add_face(b, d, cc);
+    t.add_face(cc, d, a);
+    c = SMSP::certify_spherical_embedding(t, t.points());
+    SMSP_CHECK(!c.is_bijective && c.degenerate >= 1, "collinear sliver is degenerate, exactly: " << c.verdict());
+  }
+}
+
+int main()
+{
+  check_validation();
+  check_weights();
+  check_certificate();
   return smsp_finish();
 }

@@ -601,10 +601,11 @@ private:
   double m_second_growth = 3;
   internal::Hierarchy_race* m_race = nullptr;  // set in the two copies that race
   int m_race_index = 0;
-  // Coarse levels are solved tightly, so that a level's start depends less on the path the
-  // levels below it took (bunny with inverse-length weights, Mobius steps: residual 0.93 at
-  // 60 s with 1e-6, certified in 18 s with 1e-9).
-  double m_level_tolerance = 1e-9;
+  // The residual at which a level below the input mesh is solved. Looser ends the crawl of
+  // some coarse levels, but gives the next level a start farther from its solution; the steps
+  // of every level depend on it chaotically (see the manual's Implementation History). 1e-6
+  // is the one of those measured with which all 48 development pairs converge within 60 s.
+  double m_level_tolerance = 1e-6;
   std::size_t m_small_level = 5000;  // coarser levels fall back to relaxation when Newton stalls
   std::size_t m_level_fallback_sweeps = 20000;  // per fallback below the input mesh
   int m_sweeps = 5;
