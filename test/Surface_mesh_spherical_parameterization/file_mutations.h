@@ -186,6 +186,10 @@ inline std::vector<Mutated_file> header_mutations(const Soup& s)
     add(std::string(m) + " over a plain body", ".off", off_ascii(s, m, plain));
   add("no magic word", ".off", off_ascii(s, "", plain));
   add("OFF and counts on one line", ".off", off_ascii(s, "OFF " + plain, ""));
+  const std::string whole = off_ascii(s, "OFF", plain);
+  add("OFF ending in a comment", ".off", whole + "# no newline after this comment");
+  add("OFF with a comment instead of counts", ".off", "OFF\n# counts");
+  add("OFF after a symbol, 10^90 faces", ".off", off_ascii(s, "@OFF", "0 1" + std::string(90, '0') + " 0"));
   // OFF counts.
   const std::pair<const char*, std::pair<std::int64_t, std::int64_t>> count_cases[] = {
     {"V+1", {V + 1, F}}, {"V-1", {V - 1, F}}, {"F+1", {V, F + 1}}, {"F-1", {V, F - 1}},
@@ -225,12 +229,29 @@ inline std::vector<Mutated_file> header_mutations(const Soup& s)
   add("PLY ascii over a binary body", ".ply", ply(s, "ascii", v, f, true));
   add("PLY binary over an ASCII body", ".ply", ply(s, "binary_little_endian", v, f, false));
   add("PLY format unknown", ".ply", ply(s, "text", v, f, false));
-  std::string no_element = ply(s, "ascii", v, f, false), uchar_z = no_element;
+  std::string no_element = ply(s, "ascii", v, f, false), uchar_z = no_element, no_z = no_element,
+              run_together = no_element;
+  no_z.erase(no_z.find("property float z\n"), 17);
+  add("PLY vertex coordinate z missing", ".ply", no_z);
+  const std::size_t minus = run_together.find(" -", run_together.find("end_header"));
+  if(minus != std::string::npos)  // "0.5 -0.25" as "0.5-0.25": two numbers for CGAL's reader
+    add("PLY ascii with two coordinates run together", ".ply", run_together.erase(minus, 1));
   no_element.erase(no_element.find("element vertex"), no_element.find('\n', no_element.find("element vertex")) + 1
                                                       - no_element.find("element vertex"));
   add("PLY property before any element", ".ply", no_element);
   uchar_z.replace(uchar_z.find("property float z"), 16, "property uchar z");
   add("PLY vertex coordinate of type uchar", ".ply", uchar_z);
+  // CGAL's reader takes the format from the second line only, and skips a property of a type it
+  // does not know; a face count of 4e9 on the body then shows whether the check reads as it does.
+  std::string second_format = ply(s, "binary_little_endian", v, f, true, "uint", 4000000000u);
+  second_format.insert(second_format.find("element vertex"), "format ascii 1.0\n");
+  add("PLY binary with a second format line, face degree 4e9", ".ply", second_format);
+  std::string unknown_type = ply(s, "binary_little_endian", v, f, true, "uint", 4000000000u);
+  unknown_type.insert(unknown_type.find("element face"), "property fixed16 w\n");
+  add("PLY binary with a property of unknown type, face degree 4e9", ".ply", unknown_type);
+  std::string unknown_valid = ply(s, "binary_little_endian", v, f, true);
+  unknown_valid.insert(unknown_valid.find("element face"), "property fixed16 w\n");
+  add("PLY binary with a property of unknown type", ".ply", unknown_valid);
   for(bool binary : {false, true})
   {
     const std::string fmt = binary ? "binary_little_endian" : "ascii", tag = binary ? "PLY binary " : "PLY ascii ";

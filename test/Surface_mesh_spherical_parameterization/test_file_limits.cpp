@@ -2,8 +2,10 @@
 // bundled meshes in every format (file_mutations.h) are read, each in a child process, and each
 // answer must come within 2 s and 200 MB (peak resident set of the child, and every allocation
 // through operator new), with a message. Files whose header promises more than the file holds
-// must get ERROR_FILE_TOO_SHORT, the PLY headers that CGAL's reader misreads (a property before
-// any element, a coordinate of an integer type) ERROR_MALFORMED_FILE; the unmutated files must read.
+// must get ERROR_FILE_TOO_SHORT (also where CGAL's reader takes a PLY header otherwise than it
+// reads: a second format line, a property of unknown type), the PLY headers that CGAL's reader
+// misreads (a property before any element, a coordinate of an integer type) ERROR_MALFORMED_FILE;
+// the unmutated files, and those with a comment at their end, must read.
 #include "file_mutations.h"
 #include "test_support.h"
 
@@ -116,14 +118,17 @@ bool contains(const std::string& s, const char* part) { return s.find(part) != s
 bool promises_too_much(const std::string& name)
 {
   return contains(name, "+1e9") || contains(name, "=1e18") || contains(name, "+2^32") || contains(name, "V=2^64")
-         || contains(name, "OFF BINARY over an ASCII body") || contains(name, "truncated to its header");
+         || contains(name, "OFF BINARY over an ASCII body") || contains(name, "truncated to its header")
+         || contains(name, ", face degree 4e9");
 }
 
 bool is_unmutated(const std::string& name)
 {
   static const char* const plain[] = {"OFF", "COFF", "NOFF", "STOFF", "4OFF", "nOFF", "OFF BINARY", "OBJ",
                                       "PLY ascii", "PLY binary", "STL ascii", "STL binary",
-                                      "STL binary with a 'solid' header", "OFF and counts on one line"};
+                                      "STL binary with a 'solid' header", "OFF and counts on one line",
+                                      "OFF ending in a comment", "PLY binary with a property of unknown type",
+                                      "PLY ascii with two coordinates run together"};
   for(const char* p : plain)
     if(name == p) return true;
   return false;

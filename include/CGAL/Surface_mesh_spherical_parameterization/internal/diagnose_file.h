@@ -12,7 +12,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -47,7 +46,8 @@ public:
     t.clear();
     for(int c; (c = in_.peek()) != EOF;)
     {
-      if(c == '#') in_.ignore(std::numeric_limits<std::streamsize>::max(), '\n'), in_.unget();
+      if(c == '#')  // to the end of the line, whose '\n' is counted next (none at the end of the file)
+        while((c = in_.peek()) != EOF && c != '\n') in_.get();
       else if(c == '\n') { if(same_line) return false; in_.get(); ++line_; }
       else if(std::isspace(c)) in_.get();
       else break;
@@ -91,6 +91,9 @@ inline Validation_report scan_off(std::istream& in)
   const double nv = counts[0], nf = counts[1];
   if(nv < 0 || nf < 0 || nv != std::floor(nv) || nf != std::floor(nf))
     return fail(r, ERROR_MALFORMED_FILE, "the OFF header counts are not non-negative integers");
+  const double largest_count = 9007199254740992.0;  // 2^53: no file holds more, and a size_t does
+  if(nv > largest_count || nf > largest_count)
+    return fail(r, ERROR_MALFORMED_FILE, "the OFF header counts are too large to be real");
   r.vertices = static_cast<std::size_t>(nv);
   r.faces = static_cast<std::size_t>(nf);
   for(std::size_t v = 0; v < r.vertices; ++v)

@@ -9,6 +9,7 @@
 #include <CGAL/Surface_mesh_spherical_parameterization/IO/Mesh_file_header.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/validate.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdint>
 #include <fstream>
@@ -219,11 +220,31 @@ inline Validation_report check_off(std::istream& in, IO::Mesh_file_header& h)
 
 // ---- PLY ------------------------------------------------------------------------------------
 
+// The scalar types of CGAL 5.5's PLY reader; `Ply_unknown` for a type it skips.
+enum Ply_type { Ply_unknown, Ply_int8, Ply_uint8, Ply_int16, Ply_uint16, Ply_int32, Ply_uint32, Ply_float32, Ply_float64 };
+
+inline Ply_type ply_type(const std::string& t)
+{
+  static const char* const names[][2] = {{"char", "int8"},   {"uchar", "uint8"},   {"short", "int16"},
+                                         {"ushort", "uint16"}, {"int", "int32"},     {"uint", "uint32"},
+                                         {"float", "float32"}, {"double", "float64"}};
+  for(int i = 0; i < 8; ++i)
+    if(t == names[i][0] || t == names[i][1]) return Ply_type(i + 1);
+  return Ply_unknown;
+}
+
+inline Bytes ply_type_size(Ply_type t)
+{
+  static const Bytes sizes[] = {0, 1, 1, 2, 2, 4, 4, 4, 8};
+  return sizes[t];
+}
+
 struct Ply_property
 {
-  Bytes size = 0;          // bytes of a scalar, or of a list's count
-  Bytes item_size = 0;     // bytes of a list's item; 0 for a scalar
-  Bytes minimum_items = 0; // 3 for the vertex indices of a face, else 0
+  Ply_type type = Ply_unknown;       // of a scalar, or of a list's count
+  Ply_type item_type = Ply_unknown;  // of a list's items; unknown for a scalar
+  Bytes minimum_items = 0;           // 3 for the vertex indices of a face, else 0
+  bool is_list() const { return item_type != Ply_unknown; }
 };
 
 struct Ply_element
@@ -231,32 +252,33 @@ struct Ply_element
   std::string name;
   Bytes count = 0;
   std::vector<Ply_property> properties;
+  int coordinates = 0;  // of a vertex element: bit k set if coordinate k (x, y, z) is a property
+  bool is_vertex() const { return name == "vertex" || name == "vertices"; }
 };
 
-inline Bytes ply_type_size(const std::string& t)
-{
-  if(t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
-  if(t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
-  if(t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" || t == "float32") return 4;
-  if(t == "double" || t == "float64") return 8;
-  return 0;
-}
-
-// Reads the header up to end_header; `format` is empty if the header is not one CGAL reads.
+// Reads the header up to end_header as CGAL 5.5's reader does: the format from the second line
+// only, and no property of a type it does not read (it skips those, in the header and in the
+// body). `format` is empty if the header is not one CGAL reads.
 inline Validation_report read_ply_header(std::istream& in, std::string& format, std::vector<Ply_element>& elements)
 {
   const Validation_report unread;
-  std::string line;
-  if(!std::getline(in, line) || line.compare(0, 3, "ply") != 0) return unread;
+  std::string line, signature, tag;
+  if(!std::getline(in, line) || !(std::istringstream(line) >> signature) || signature != "ply") return unread;
+  if(std::getline(in, line)) std::istringstream(line) >> tag >> format;
   const Bytes header_limit = 1 << 20;
   while(std::getline(in, line) && Bytes(in.tellg()) < header_limit)
   {
     std::istringstream ls(line);
     std::string key;
     ls >> key;
-    if(key == "end_header") return unread;
-    if(key == "format") ls >> format;
-    else if(key == "element")
+    if(key == "end_header")
+    {
+      for(const Ply_element& e : elements)
+        if(e.is_vertex() && e.coordinates != 7)
+          return fail(unread, ERROR_MALFORMED_FILE, "the PLY element '" + e.name + "' lacks a coordinate (x, y or z)");
+      return unread;
+    }
+    if(key == "element")
     {
       std::string name, count;
       ls >> name >> count;
@@ -273,23 +295,27 @@ inline Validation_report read_ply_header(std::istream& in, std::string& format, 
       ls >> type;
       if(type == "list") ls >> count_type >> item_type;
       ls >> name;
-      const std::string& element = elements.back().name;
-      // CGAL's reader takes vertex coordinates as float or double without checking the type.
-      if((element == "vertex" || element == "vertices") && (name == "x" || name == "y" || name == "z")
-         && type != "float" && type != "float32" && type != "double" && type != "float64")
-        return fail(unread, ERROR_MALFORMED_FILE, "the PLY vertex coordinate '" + name + "' has type '" + type
-                                                    + "' (float or double expected)");
+      Ply_element& element = elements.back();
       Ply_property p;
       if(type == "list")
       {
-        p.size = ply_type_size(count_type);
-        p.item_size = ply_type_size(item_type);
-        if(element == "face" && (name == "vertex_indices" || name == "vertex_index")) p.minimum_items = 3;
-        if(p.item_size == 0) format.clear();
+        p.type = ply_type(count_type);
+        p.item_type = ply_type(item_type);
+        if(p.type == Ply_float32 || p.type == Ply_float64 || p.item_type == Ply_unknown) continue;
+        if(element.name == "face" && (name == "vertex_indices" || name == "vertex_index")) p.minimum_items = 3;
       }
-      else p.size = ply_type_size(type);
-      if(p.size == 0) format.clear();
-      elements.back().properties.push_back(p);
+      else p.type = ply_type(type);
+      if(p.type == Ply_unknown) continue;
+      // CGAL's reader takes vertex coordinates as float or double without checking the type.
+      const std::size_t coordinate = std::string("xyz").find(name);
+      if(element.is_vertex() && name.size() == 1 && coordinate != std::string::npos)
+      {
+        if(p.type != Ply_float32 && p.type != Ply_float64)
+          return fail(unread, ERROR_MALFORMED_FILE, "the PLY vertex coordinate '" + name + "' has type '" + type
+                                                      + "' (float or double expected)");
+        element.coordinates |= 1 << coordinate;
+      }
+      element.properties.push_back(p);
     }
   }
   format.clear();  // no end_header within the limit
@@ -306,7 +332,35 @@ bool read_little_or_big(std::istream& in, Bytes size, bool big, UInt& value)
   return true;
 }
 
-// Each list's item count checked against the bytes left, element by element.
+// One ASCII value read as CGAL 5.5's reader reads it: with operator>> of its type (of a short
+// for the char types), then cast to size_t as it casts a list's count. False where it fails.
+template <typename T, typename Read = T>
+bool read_ascii_as(std::istream& in, Bytes& value)
+{
+  Read r;
+  if(!(in >> r)) return false;
+  value = Bytes(static_cast<std::size_t>(static_cast<T>(r)));
+  return true;
+}
+
+inline bool read_ply_ascii(std::istream& in, Ply_type t, Bytes& value)
+{
+  switch(t)
+  {
+  case Ply_int8: return read_ascii_as<std::int8_t, short>(in, value);
+  case Ply_uint8: return read_ascii_as<std::uint8_t, unsigned short>(in, value);
+  case Ply_int16: return read_ascii_as<std::int16_t>(in, value);
+  case Ply_uint16: return read_ascii_as<std::uint16_t>(in, value);
+  case Ply_int32: return read_ascii_as<std::int32_t>(in, value);
+  case Ply_uint32: return read_ascii_as<std::uint32_t>(in, value);
+  case Ply_float32: { float f; value = 0; return bool(in >> f); }
+  case Ply_float64: { double d; value = 0; return bool(in >> d); }
+  default: return false;
+  }
+}
+
+// Each list's item count, read as CGAL's reader reads it, checked against the bytes left,
+// element by element.
 inline Validation_report check_ply_lists(std::istream& in, bool binary, bool big, const std::vector<Ply_element>& elements,
                                          const IO::Mesh_file_header& h)
 {
@@ -315,7 +369,7 @@ inline Validation_report check_ply_lists(std::istream& in, bool binary, bool big
   {
     bool has_list = false;
     Bytes fixed = 0;
-    for(const Ply_property& p : e.properties) { has_list = has_list || p.item_size > 0; fixed += p.size; }
+    for(const Ply_property& p : e.properties) { has_list = has_list || p.is_list(); fixed += ply_type_size(p.type); }
     if(binary && !has_list)
     {
       in.seekg(std::streamoff(std::min(h.file_size, add_sat(Bytes(in.tellg()), mul_sat(fixed, e.count)))));
@@ -325,26 +379,17 @@ inline Validation_report check_ply_lists(std::istream& in, bool binary, bool big
       for(const Ply_property& p : e.properties)
       {
         Bytes items = 0;
-        if(binary)
-        {
-          if(!read_little_or_big(in, p.size, big, items)) return ok;  // truncated: CGAL's reader says so
-          if(p.item_size == 0) continue;
-        }
-        else
-        {
-          std::string token;
-          if(!(in >> token)) return ok;
-          if(p.item_size == 0) continue;
-          if(!parse_count(token, items)) return ok;  // CGAL's reader refuses the file
-        }
+        if(binary ? !read_little_or_big(in, ply_type_size(p.type), big, items) : !read_ply_ascii(in, p.type, items))
+          return ok;  // truncated or not a number: CGAL's reader says so
+        if(!p.is_list()) continue;
         const Bytes at = Bytes(in.tellg());
-        const Bytes need = mul_sat(items, binary ? p.item_size : 2);
+        const Bytes need = mul_sat(items, binary ? ply_type_size(p.item_type) : 2);
         if(need > h.file_size - std::min(at, h.file_size))
           return too_short(h, "item " + std::to_string(i) + " of the PLY element '" + e.name + "' promises a list of "
                               + std::to_string(items) + " entries at byte " + std::to_string(at));
         if(binary) in.seekg(std::streamoff(at + need));
         else
-          for(std::string skip; items > 0 && in >> skip; --items) {}
+          for(Bytes skipped; items > 0 && read_ply_ascii(in, p.item_type, skipped); --items) {}
       }
   }
   return ok;
@@ -362,12 +407,13 @@ inline Validation_report check_ply(std::istream& in, IO::Mesh_file_header& h)
   Bytes minimum = Bytes(in.tellg());
   for(const Ply_element& e : elements)
   {
-    if(e.name == "vertex") h.vertices = e.count;
+    if(e.is_vertex()) h.vertices = e.count;
     if(e.name == "face") h.faces = e.count;
     Bytes item = 0;
     for(const Ply_property& p : e.properties)
-      item += binary ? p.size + p.minimum_items * p.item_size : 2 * (1 + p.minimum_items);
-    minimum = add_sat(minimum, mul_sat(item, e.count));
+      item += binary ? ply_type_size(p.type) + p.minimum_items * ply_type_size(p.item_type) : 2 * (1 + p.minimum_items);
+    // CGAL's reader spends its time on each item, whatever it holds: a count past the file's size is not real.
+    minimum = add_sat(minimum, mul_sat(std::max<Bytes>(item, 1), e.count));
   }
   h.minimum_size = binary || minimum == saturated || minimum == 0 ? minimum : minimum - 1;
   const Validation_report promise = check_promise(h);
