@@ -1,5 +1,6 @@
-// Prints one table row per mesh and weight: vertices, time per stage, total, peak memory,
-// iterations, residual, verdict and distortion. Each run is a child process (this program
+// Prints one table row per mesh and weight: vertices, time per stage, total, the time of one
+// linear conformal step (a cotangent Laplacian factored and solved) and the total over it, peak
+// memory, iterations, residual, verdict and distortion. Each run is a child process (this program
 // with --single), so that peak memory is per run.
 //
 //   benchmark_sphere [--weights tutte,inverse-length,...] [--solver multilevel|relaxation-newton]
@@ -99,6 +100,38 @@ SMSP::Parameterization_result with_solver(const std::string& solver, const std::
   return pick(Traits<SMSP::Block_LDLT>());
 }
 
+// What one step of a linear conformal map costs: the cotangent Laplacian of the mesh (the
+// package's positive cotangent weights, shifted by 1e-8 of its mean diagonal so that it is
+// definite) assembled, factored by Eigen's SimplicialLDLT and solved for the three coordinates.
+double laplacian_seconds(Mesh& mesh)
+{
+  const auto start = std::chrono::steady_clock::now();
+  auto wm = mesh.add_property_map<Mesh::Edge_index, double>("e:smsp_laplacian", 0.).first;
+  SMSP::compute_edge_weights(mesh, mesh.points(), wm, SMSP::Weight_type::COTANGENT);
+  const Eigen::Index n = Eigen::Index(num_vertices(mesh));
+  std::vector<Eigen::Triplet<double>> entries;
+  Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(n);
+  for(Mesh::Edge_index e : edges(mesh))
+  {
+    const Eigen::Index a = Eigen::Index(source(halfedge(e, mesh), mesh)), b = Eigen::Index(target(halfedge(e, mesh), mesh));
+    entries.emplace_back(std::max(a, b), std::min(a, b), -wm[e]);
+    diagonal[a] += wm[e];
+    diagonal[b] += wm[e];
+  }
+  const double shift = 1e-8 * diagonal.mean();
+  for(Eigen::Index i = 0; i < n; ++i) entries.emplace_back(i, i, diagonal[i] + shift);
+  Sparse L(n, n);
+  L.setFromTriplets(entries.begin(), entries.end());
+  Eigen::MatrixXd b(n, 3);
+  for(Mesh::Vertex_index v : vertices(mesh))
+    for(int c = 0; c < 3; ++c) b(Eigen::Index(v), c) = mesh.point(v)[c];
+  Eigen::SimplicialLDLT<Sparse, Eigen::Lower> ldlt(L);
+  const Eigen::MatrixXd x = ldlt.solve(b);
+  const double seconds = since(start);
+  mesh.remove_property_map(wm);
+  return ldlt.info() == Eigen::Success && x.allFinite() ? seconds : -1;
+}
+
 // One run, in this process; prints one JSON line.
 int single(const std::string& file, const std::string& weights, const std::string& solver, const std::string& backend,
            std::size_t inverse_iterations, double max_seconds)
@@ -124,13 +157,14 @@ int single(const std::string& file, const std::string& weights, const std::strin
   const SMSP::Distortion_measures d = SMSP::measure_distortion(mesh, spm);
   rusage usage;
   getrusage(RUSAGE_SELF, &usage);
+  const double laplacian = laplacian_seconds(mesh);  // after the peak is read: not part of it
   std::ostringstream levels;
   for(const SMSP::Level_report& l : r.solver.levels)
     levels << (levels.tellp() > 0 ? " " : "") << l.vertices << ":" << l.inverse_iterations << "/"
            << l.newton_iterations << "/" << l.sweeps << "/" << l.unguarded_finishes;
   row.update({{"vertices", num_vertices(mesh)}, {"validate", r.timings.validate}, {"weights_time", r.timings.weights},
               {"initial", r.timings.initial}, {"solve", r.timings.solve}, {"certify", r.timings.certify},
-              {"total", total}, {"peak_mb", usage.ru_maxrss / 1024.}, {"sweeps", r.solver.sweeps},
+              {"total", total}, {"laplacian", laplacian}, {"peak_mb", usage.ru_maxrss / 1024.}, {"sweeps", r.solver.sweeps},
               {"newton", r.solver.newton_iterations}, {"residual", r.solver.residual}, {"levels", levels.str()},
               {"verdict", r.is_valid() ? "certified" : (r.certificate.is_bijective ? "bijective, not converged" : r.certificate.verdict())},
               {"angle", d.angle.mean}, {"area", d.area.mean}, {"length", d.length.mean},
@@ -212,12 +246,16 @@ void print_row(const json& r)
   std::ostringstream res;
   if(r.contains("residual") && r["residual"].is_number())
     res << std::scientific << std::setprecision(1) << r["residual"].get<double>();
+  std::ostringstream times_laplacian;  // the total as a multiple of one linear conformal step
+  if(r.contains("laplacian") && r["laplacian"].is_number() && r["laplacian"].get<double>() > 0)
+    times_laplacian << std::fixed << std::setprecision(1) << r["total"].get<double>() / r["laplacian"].get<double>();
+  else times_laplacian << "-";
   const double bytes_per_vertex = r.contains("vertices") ? r["peak_mb"].get<double>() * 1048576. / r["vertices"].get<double>() : 0;
   std::cout << "| " << base_name(r["mesh"]) << " | " << (r.contains("vertices") ? std::to_string(r["vertices"].get<long>()) : "-")
             << " | " << r["weights"].get<std::string>() << " | " << r["solver"].get<std::string>() << " / "
             << r["backend"].get<std::string>() << " | " << num("read", 2) << " | " << num("validate", 2) << " | "
             << num("weights_time", 2) << " | " << num("initial", 2) << " | " << num("solve", 2) << " | " << num("certify", 2)
-            << " | " << num("total", 2) << " | " << num("peak_mb", 0) << " | " << std::fixed << std::setprecision(0)
+            << " | " << num("total", 2) << " | " << num("laplacian", 4) << " | " << times_laplacian.str() << " | " << num("peak_mb", 0) << " | " << std::fixed << std::setprecision(0)
             << bytes_per_vertex << " | " << (r.contains("sweeps") ? std::to_string(r["sweeps"].get<long>()) : "-") << " | "
             << (r.contains("newton") ? std::to_string(r["newton"].get<long>()) : "-") << " | "
             << (r.contains("levels") ? r["levels"].get<std::string>() : "-") << " | " << res.str() << " | "
@@ -298,11 +336,13 @@ int main(int argc, char** argv)
     return items;
   };
   const std::vector<std::string> weights = split(weights_list), backends = split(backends_list);
-  std::cout << "Per level: vertices:inverse iterations/Newton steps/relaxation sweeps/unguarded finishes kept, coarse to fine.\n\n"
-               "| mesh | V | weights | solver / backend | read s | validate s | weights s | initial s | solve s | certify s | total s | peak MB | "
-               "bytes/vertex | sweeps | Newton | per level | residual | verdict | angle dist. deg | area dist. | length dist. | "
-               "ln-area mean / max | QC mean |\n"
-               "|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---|---:|---:|---:|---|---:|" << std::endl;
+  std::cout << "Per level: vertices:inverse iterations/Newton steps/relaxation sweeps/unguarded finishes kept, coarse to fine.\n"
+               "Laplacian s: one linear conformal step (the cotangent Laplacian assembled, factored by Eigen's SimplicialLDLT,\n"
+               "solved for x, y, z), after the run in the same process; x Laplacian: the total over it.\n\n"
+               "| mesh | V | weights | solver / backend | read s | validate s | weights s | initial s | solve s | certify s | total s | "
+               "Laplacian s | x Laplacian | peak MB | bytes/vertex | sweeps | Newton | per level | residual | verdict | "
+               "angle dist. deg | area dist. | length dist. | ln-area mean / max | QC mean |\n"
+               "|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---|---:|---:|---:|---|---:|" << std::endl;
   std::vector<std::string> diagnoses;  // of the runs that did not converge, printed after the table
   std::vector<json> runs;              // with --profile, printed after the table
   for(const std::string& f : files)

@@ -181,7 +181,10 @@ endif()
 
 # The benchmark runs (its tables are produced by hand, in Release, outside ctest).
 add_test(NAME benchmark_smoke COMMAND benchmark_sphere --weights tutte,authalic ${data}/dragknob.off)
-set_tests_properties(benchmark_smoke PROPERTIES PASS_REGULAR_EXPRESSION "dragknob.off \\| 161 \\| authalic .*certified")
+# After the seven columns from the solver to the certificate (CMake's regular expressions have no {n}):
+# the total, one Laplacian solve, their ratio.
+set_tests_properties(benchmark_smoke PROPERTIES PASS_REGULAR_EXPRESSION
+                     "dragknob.off \\| 161 \\| authalic \\| [^|]*\\| [^|]*\\| [^|]*\\| [^|]*\\| [^|]*\\| [^|]*\\| [^|]*\\| [0-9.]+ \\| 0\\.[0-9][0-9][0-9][0-9] \\| [0-9]+\\.[0-9] \\|.*certified")
 add_test(NAME benchmark_diagnosis COMMAND benchmark_sphere --weights tutte --max-seconds 0 ${data}/spot.off)
 set_tests_properties(benchmark_diagnosis PROPERTIES PASS_REGULAR_EXPRESSION
                      "spot.off \\| 2930 \\| tutte .*bijective, not converged.*did not converge stopped.*\n- [^\n]*spot.off, tutte, block-ldlt: largest residual [0-9.e+-]+ at vertex")

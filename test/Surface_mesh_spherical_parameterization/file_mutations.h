@@ -201,6 +201,11 @@ inline std::vector<Mutated_file> header_mutations(const Soup& s)
     if(c.second.first < (std::int64_t(1) << 31) && c.second.second < (std::int64_t(1) << 31))
       add(std::string("OFF BINARY ") + c.first, ".off", off_binary(s, c.second.first, c.second.second));
   }
+  // CGAL's OFF header reader doubles the edge count in an int.
+  add("OFF edge count 2^30", ".off", off_ascii(s, "OFF", std::to_string(V) + " " + std::to_string(F) + " 1073741824"));
+  std::string binary_edges = off_binary(s, V, F);
+  binary_edges.replace(19, 4, std::string("\x40\0\0\0", 4));
+  add("OFF edge count 2^30, BINARY", ".off", binary_edges);
   add("OFF missing counts", ".off", off_ascii(s, "OFF", ""));
   add("OFF only a vertex count", ".off", off_ascii(s, "OFF", std::to_string(V)));
   add("OFF counts not numbers", ".off", off_ascii(s, "OFF", "many faces 0"));
@@ -233,6 +238,11 @@ inline std::vector<Mutated_file> header_mutations(const Soup& s)
               run_together = no_element;
   no_z.erase(no_z.find("property float z\n"), 17);
   add("PLY vertex coordinate z missing", ".ply", no_z);
+  // A count past its type's range reads as the largest value, which CGAL's reader allocates.
+  std::string past_uint = ply(s, "ascii", v, f, false, "uint", 4000000000u);
+  add("PLY ascii face degree past 2^32", ".ply", past_uint.replace(past_uint.find("4000000000"), 10, "99999999999"));
+  std::string no_end = ply(s, "binary_little_endian", v, f, true);
+  add("PLY header without end_header", ".ply", no_end.erase(no_end.find("end_header\n"), 11));
   const std::size_t minus = run_together.find(" -", run_together.find("end_header"));
   if(minus != std::string::npos)  // "0.5 -0.25" as "0.5-0.25": two numbers for CGAL's reader
     add("PLY ascii with two coordinates run together", ".ply", run_together.erase(minus, 1));

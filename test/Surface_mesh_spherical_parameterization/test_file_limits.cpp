@@ -2,10 +2,11 @@
 // bundled meshes in every format (file_mutations.h) are read, each in a child process, and each
 // answer must come within 2 s and 200 MB (peak resident set of the child, and every allocation
 // through operator new), with a message. Files whose header promises more than the file holds
-// must get ERROR_FILE_TOO_SHORT (also where CGAL's reader takes a PLY header otherwise than it
-// reads: a second format line, a property of unknown type), the PLY headers that CGAL's reader
-// misreads (a property before any element, a coordinate of an integer type) ERROR_MALFORMED_FILE;
-// the unmutated files, and those with a comment at their end, must read.
+// must get ERROR_FILE_TOO_SHORT, also where a PLY header tempts the check to read the body
+// otherwise than CGAL's reader does (a second format line, a property of unknown type). PLY
+// headers that CGAL's reader misreads (a property before any element, a coordinate of an integer
+// type or none, no end_header), and OFF edge counts that overflow its header reader, must get
+// ERROR_MALFORMED_FILE. The unmutated files, and those with a comment at their end, must read.
 #include "file_mutations.h"
 #include "test_support.h"
 
@@ -119,7 +120,7 @@ bool promises_too_much(const std::string& name)
 {
   return contains(name, "+1e9") || contains(name, "=1e18") || contains(name, "+2^32") || contains(name, "V=2^64")
          || contains(name, "OFF BINARY over an ASCII body") || contains(name, "truncated to its header")
-         || contains(name, ", face degree 4e9");
+         || contains(name, ", face degree 4e9") || contains(name, "face degree past 2^32");
 }
 
 bool is_unmutated(const std::string& name)
@@ -166,7 +167,8 @@ int main()
       SMSP_CHECK(a.kilobytes <= max_kilobytes && !a.tried_too_much, what << ": too much memory");
       if(promises_too_much(f.name))
         SMSP_CHECK(a.status == SMSP::ERROR_FILE_TOO_SHORT, what << ": not rejected as too short");
-      if(f.name.compare(0, 13, "PLY property ") == 0 || f.name.compare(0, 19, "PLY vertex coordina") == 0)
+      if(f.name.compare(0, 13, "PLY property ") == 0 || f.name.compare(0, 19, "PLY vertex coordina") == 0
+         || f.name == "PLY header without end_header" || f.name.compare(0, 14, "OFF edge count") == 0)
         SMSP_CHECK(a.status == SMSP::ERROR_MALFORMED_FILE, what << ": a header CGAL's reader misreads, not refused");
       if(is_unmutated(f.name))
         SMSP_CHECK(a.status == SMSP::OK, what << ": a valid file was rejected");

@@ -12,12 +12,14 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
+#include <cstdlib>
 #include <fstream>
 #include <istream>
 #include <iterator>
 #include <limits>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -140,6 +142,14 @@ inline bool plain_off_text(const std::string& filename, std::string& text)
   return true;
 }
 
+// CGAL 5.5's OFF header reader doubles the edge count (unused, often 0) in an int.
+inline Validation_report check_off_edges(long long edges)
+{
+  if(edges > -(1LL << 30) && edges < (1LL << 30)) return Validation_report();
+  return fail(Validation_report(), ERROR_MALFORMED_FILE, "the OFF header's edge count " + std::to_string(edges)
+                                                          + " is out of the range of CGAL's OFF reader (below 2^30; 0 will do)");
+}
+
 inline bool read_be32(std::istream& in, std::int32_t& v)
 {
   unsigned char b[4];
@@ -163,6 +173,8 @@ inline Validation_report check_binary_off(std::istream& in, const Off_keyword& k
   if(nv < 0 || nf < 0)
     return fail(Validation_report(), ERROR_MALFORMED_FILE, "the OFF BINARY header has a negative count ("
                                                             + std::to_string(nv) + " vertices, " + std::to_string(nf) + " faces)");
+  const Validation_report edges = check_off_edges(counts[n - 1]);
+  if(edges.status != OK) return edges;
   h.has_counts = true;
   h.vertices = Bytes(nv);
   h.faces = Bytes(nf);
@@ -202,6 +214,8 @@ inline Validation_report check_ascii_off(std::istream& in, const Off_keyword& k,
   const std::size_t o = k.dimensional ? 1 : 0;
   if((k.dimensional && !parse_count(t[0], dimension)) || !parse_count(t[o], nv) || !parse_count(t[o + 1], nf))
     return Validation_report();  // scan_off() names the defect
+  const Validation_report edges = check_off_edges(std::strtoll(t[o + 2].c_str(), nullptr, 10));
+  if(edges.status != OK) return edges;
   h.has_counts = true;
   h.vertices = nv;
   h.faces = nf;
@@ -258,7 +272,7 @@ struct Ply_element
 
 // Reads the header up to end_header as CGAL 5.5's reader does: the format from the second line
 // only, and no property of a type it does not read (it skips those, in the header and in the
-// body). `format` is empty if the header is not one CGAL reads.
+// body). `format` is empty if the header is not one CGAL reads; a header without end_header is refused.
 inline Validation_report read_ply_header(std::istream& in, std::string& format, std::vector<Ply_element>& elements)
 {
   const Validation_report unread;
@@ -318,8 +332,8 @@ inline Validation_report read_ply_header(std::istream& in, std::string& format, 
       element.properties.push_back(p);
     }
   }
-  format.clear();  // no end_header within the limit
-  return unread;
+  // CGAL's reader then reads the elements from the end of the file, forever where they have no properties.
+  return fail(unread, ERROR_MALFORMED_FILE, "the PLY header has no end_header within its first MiB");
 }
 
 template <typename UInt>
@@ -333,14 +347,16 @@ bool read_little_or_big(std::istream& in, Bytes size, bool big, UInt& value)
 }
 
 // One ASCII value read as CGAL 5.5's reader reads it: with operator>> of its type (of a short
-// for the char types), then cast to size_t as it casts a list's count. False where it fails.
+// for the char types), then cast to size_t as it casts a list's count. False where it fails; the
+// value is then what CGAL's reader is left with: 0 for the char types, else the type's largest
+// or smallest value if the text overflows it.
 template <typename T, typename Read = T>
 bool read_ascii_as(std::istream& in, Bytes& value)
 {
-  Read r;
-  if(!(in >> r)) return false;
-  value = Bytes(static_cast<std::size_t>(static_cast<T>(r)));
-  return true;
+  Read r = 0;
+  const bool read = bool(in >> r);
+  value = read || std::is_same<T, Read>::value ? Bytes(static_cast<std::size_t>(static_cast<T>(r))) : 0;
+  return read;
 }
 
 inline bool read_ply_ascii(std::istream& in, Ply_type t, Bytes& value)
@@ -379,9 +395,13 @@ inline Validation_report check_ply_lists(std::istream& in, bool binary, bool big
       for(const Ply_property& p : e.properties)
       {
         Bytes items = 0;
-        if(binary ? !read_little_or_big(in, ply_type_size(p.type), big, items) : !read_ply_ascii(in, p.type, items))
-          return ok;  // truncated or not a number: CGAL's reader says so
+        if(binary && !read_little_or_big(in, ply_type_size(p.type), big, items))  // CGAL's reader would take bytes it did not read
+          return too_short(h, "the file ends inside item " + std::to_string(i) + " of the PLY element '" + e.name + "'");
+        const bool read = binary || read_ply_ascii(in, p.type, items);
+        // CGAL's reader allocates the list before it sees that the count did not read.
+        if(!read && (!p.is_list() || items == 0)) return ok;
         if(!p.is_list()) continue;
+        in.clear();
         const Bytes at = Bytes(in.tellg());
         const Bytes need = mul_sat(items, binary ? ply_type_size(p.item_type) : 2);
         if(need > h.file_size - std::min(at, h.file_size))
