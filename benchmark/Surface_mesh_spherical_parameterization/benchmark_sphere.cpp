@@ -255,8 +255,8 @@ void print_row(const json& r)
             << " | " << r["weights"].get<std::string>() << " | " << r["solver"].get<std::string>() << " / "
             << r["backend"].get<std::string>() << " | " << num("read", 2) << " | " << num("validate", 2) << " | "
             << num("weights_time", 2) << " | " << num("initial", 2) << " | " << num("solve", 2) << " | " << num("certify", 2)
-            << " | " << num("total", 2) << " | " << num("laplacian", 4) << " | " << times_laplacian.str() << " | " << num("peak_mb", 0) << " | " << std::fixed << std::setprecision(0)
-            << bytes_per_vertex << " | " << (r.contains("sweeps") ? std::to_string(r["sweeps"].get<long>()) : "-") << " | "
+            << " | " << num("total", 2) << " | " << num("laplacian", 4) << " | " << times_laplacian.str() << " | "
+            << num("peak_mb", 0) << " | " << std::fixed << std::setprecision(0) << bytes_per_vertex << " | " << (r.contains("sweeps") ? std::to_string(r["sweeps"].get<long>()) : "-") << " | "
             << (r.contains("newton") ? std::to_string(r["newton"].get<long>()) : "-") << " | "
             << (r.contains("levels") ? r["levels"].get<std::string>() : "-") << " | " << res.str() << " | "
             << r["verdict"].get<std::string>() << " | " << num("angle", 1) << " | " << num("area", 2) << " | "
