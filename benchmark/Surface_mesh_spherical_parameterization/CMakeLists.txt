@@ -8,8 +8,14 @@ target_link_libraries(benchmark_sphere PRIVATE Surface_mesh_spherical_parameteri
                       nlohmann_json::nlohmann_json)
 create_single_source_cgal_program("benchmark_distortion.cpp" NO_TESTING)
 target_link_libraries(benchmark_distortion PRIVATE Surface_mesh_spherical_parameterization Boost::program_options)
+# The mapping compiled once, shared with the examples (built here if they are not).
+set(examples ${CMAKE_CURRENT_SOURCE_DIR}/../../examples/Surface_mesh_spherical_parameterization)
+if(NOT TARGET smsp_mapped_mesh)
+  add_library(smsp_mapped_mesh STATIC ${examples}/mapped_mesh.cpp)
+  target_link_libraries(smsp_mapped_mesh PUBLIC Surface_mesh_spherical_parameterization CGAL::CGAL)
+endif()
 create_single_source_cgal_program("benchmark_applications.cpp" NO_TESTING)
-target_link_libraries(benchmark_applications PRIVATE Surface_mesh_spherical_parameterization Boost::program_options)
+target_link_libraries(benchmark_applications PRIVATE smsp_mapped_mesh Boost::program_options)
 create_single_source_cgal_program("benchmark_optimize.cpp" NO_TESTING)
 target_link_libraries(benchmark_optimize PRIVATE Surface_mesh_spherical_parameterization Boost::program_options)
 

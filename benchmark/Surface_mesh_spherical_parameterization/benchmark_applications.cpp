@@ -13,24 +13,27 @@
 // Without meshes: spot, horse, armadillo and armadillo_loop1 of ../shared/meshes if present,
 // else the bundled ones.
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>  // before distance.h, which needs it
 #include <CGAL/Polygon_mesh_processing/distance.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/surface_mesh_spherical_parameterization.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/IO/read_triangle_mesh.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/Sphere_point_location.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/make_icosphere.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/resample_on_sphere.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/sphere_uv.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/spherical_harmonics.h>
+#include "../../examples/Surface_mesh_spherical_parameterization/mapped_mesh.h"
 #include "../../examples/Surface_mesh_spherical_parameterization/program_support.h"
 
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
-typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-typedef CGAL::Surface_mesh<K::Point_3> Mesh;
-typedef Mesh::Property_map<Mesh::Vertex_index, K::Point_3> Sphere_map;
 typedef CGAL::Surface_mesh_spherical_parameterization::Sphere_point_location<Mesh, Sphere_map> Locator;
 namespace SMSP = CGAL::Surface_mesh_spherical_parameterization;
 namespace po = boost::program_options;
@@ -140,10 +143,13 @@ int main(int argc, char** argv)
     const std::string name = file.substr(slash == std::string::npos ? 0 : slash + 1);
     // The applications on the nullspace map first, their rows printed after the first table.
     std::ostringstream row;
-    if(SMSP::parameterize(mesh, sphere).is_valid()) applications_row(row, name, mesh, sphere, "nullspace", level, degree);
-    const SMSP::Parameterization_result r =
-      SMSP::parameterize(mesh, sphere, SMSP::distortion_optimizer(SMSP::Area_preserving_optimizer<>()));
-    if(r.is_valid()) applications_row(row, name, mesh, sphere, "area optimizer", level, degree);
+    const double no_limit = std::numeric_limits<double>::infinity();
+    std::string message;
+    if(map_to_sphere(mesh, sphere, "nullspace", SMSP::Weight_type::TUTTE, "none", no_limit, message) == SMSP::OK)
+      applications_row(row, name, mesh, sphere, "nullspace", level, degree);
+    const bool certified =
+      map_to_sphere(mesh, sphere, "nullspace", SMSP::Weight_type::TUTTE, "area", no_limit, message) == SMSP::OK;
+    if(certified) applications_row(row, name, mesh, sphere, "area optimizer", level, degree);
     application_rows.push_back(row.str());
     const auto start = std::chrono::steady_clock::now();
     const Locator locator(mesh, sphere);
@@ -153,7 +159,7 @@ int main(int argc, char** argv)
     const double walk_grid = throughput(locator, grid, true, by_grid);
     const double walk_random = throughput(locator, random, true, by_random);
     std::cout << "| " << name << " | " << num_faces(mesh) << " | "
-              << (r.is_valid() ? "certified, area optimizer" : r.message) << " | " << fixed(build, 3) << " | "
+              << (certified ? "certified, area optimizer" : message) << " | " << fixed(build, 3) << " | "
               << fixed(tree, 0) << " | " << fixed(walk_grid, 0) << " | " << fixed(walk_random, 0) << " | "
               << by_tree + by_grid + by_random << " of " << 3 * queries << " |" << std::endl;
   }

@@ -10,8 +10,8 @@ target_link_libraries(spherical_parameterize PRIVATE Surface_mesh_spherical_para
 
 create_single_source_cgal_program("parameterize_sphere.cpp")
 target_link_libraries(parameterize_sphere PRIVATE Surface_mesh_spherical_parameterization)
-# The application examples share the mapping, compiled once: they instantiate only their
-# application, not the solvers.
+# The application examples, the renderer and the application benchmark share the mapping,
+# compiled once: they instantiate only their application, not the solvers.
 add_library(smsp_mapped_mesh STATIC mapped_mesh.cpp)
 target_link_libraries(smsp_mapped_mesh PUBLIC Surface_mesh_spherical_parameterization CGAL::CGAL)
 create_single_source_cgal_program("remesh_on_sphere.cpp" NO_TESTING)
@@ -38,7 +38,7 @@ if(PNG_FOUND)
   create_single_source_cgal_program("render_spheres.cpp" NO_TESTING)
   create_single_source_cgal_program("morph_meshes.cpp" NO_TESTING)
   target_link_libraries(morph_meshes PRIVATE smsp_mapped_mesh Boost::program_options PNG::PNG)
-  target_link_libraries(render_spheres PRIVATE Surface_mesh_spherical_parameterization Boost::program_options PNG::PNG)
+  target_link_libraries(render_spheres PRIVATE smsp_mapped_mesh Boost::program_options PNG::PNG)
 else()
   message("NOTICE: libpng not found (Debian: libpng-dev); render_spheres and morph_meshes are not built.")
 endif()

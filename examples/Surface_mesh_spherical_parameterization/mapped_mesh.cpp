@@ -6,10 +6,27 @@
 #include <CGAL/Surface_mesh_spherical_parameterization/parameterize.h>
 
 #include <iostream>
+#include <limits>
+
+namespace SMSP = CGAL::Surface_mesh_spherical_parameterization;
+
+SMSP::Error_code map_to_sphere(Mesh& mesh, Sphere_map sphere, const std::string& method, SMSP::Weight_type weights,
+                               const std::string& optimize, double max_seconds, std::string& message)
+{
+  const SMSP::Method m = method == "stereographic"     ? SMSP::Method::STEREOGRAPHIC
+                         : method == "two-hemispheres" ? SMSP::Method::TWO_HEMISPHERES
+                                                       : SMSP::Method::NULLSPACE;
+  const auto np = SMSP::weight_type(weights, SMSP::method(m)).maximum_running_time(max_seconds);
+  const SMSP::Parameterization_result r =
+    optimize == "area" ? SMSP::parameterize(mesh, sphere, SMSP::distortion_optimizer(SMSP::Area_preserving_optimizer<>(), np))
+    : optimize == "isometric" ? SMSP::parameterize(mesh, sphere, SMSP::distortion_optimizer(SMSP::Isometric_optimizer<>(), np))
+                              : SMSP::parameterize(mesh, sphere, np);
+  message = r.message;
+  return r.status;
+}
 
 bool read_and_map(const std::string& file, const std::string& optimize, Mapped_mesh& m, std::string& error)
 {
-  namespace SMSP = CGAL::Surface_mesh_spherical_parameterization;
   const SMSP::Validation_report input = SMSP::IO::read_triangle_mesh(file, m.mesh);
   if(!input.is_valid())
   {
@@ -17,11 +34,10 @@ bool read_and_map(const std::string& file, const std::string& optimize, Mapped_m
     return false;
   }
   m.sphere = m.mesh.add_property_map<Mesh::Vertex_index, K::Point_3>("v:smsp_sphere").first;
-  const SMSP::Parameterization_result map =
-    optimize == "area" ? SMSP::parameterize(m.mesh, m.sphere, SMSP::distortion_optimizer(SMSP::Area_preserving_optimizer<>()))
-    : optimize == "isometric" ? SMSP::parameterize(m.mesh, m.sphere, SMSP::distortion_optimizer(SMSP::Isometric_optimizer<>()))
-                              : SMSP::parameterize(m.mesh, m.sphere);
-  std::cout << file << ": " << map.message << std::endl;
-  error = map.is_valid() ? std::string() : file + ": " + map.message;
-  return map.is_valid();
+  std::string message;
+  const bool certified = map_to_sphere(m.mesh, m.sphere, "nullspace", SMSP::Weight_type::TUTTE, optimize,
+                                       std::numeric_limits<double>::infinity(), message) == SMSP::OK;
+  std::cout << file << ": " << message << std::endl;
+  error = certified ? std::string() : file + ": " + message;
+  return certified;
 }

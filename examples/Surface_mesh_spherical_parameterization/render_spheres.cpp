@@ -16,9 +16,9 @@
 // - color angle: the mesh colored per face by the mean |spherical - mesh angle| of its corners,
 //   white = 0 to red = 60 degrees or more.
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/surface_mesh_spherical_parameterization.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/IO/read_triangle_mesh.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/sphere_uv.h>
+#include "mapped_mesh.h"
 #include "png_render.h"
 #include "program_support.h"
 
@@ -33,8 +33,6 @@
 #include <string>
 #include <vector>
 
-typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 typedef Mesh::Vertex_index V;
 namespace SMSP = CGAL::Surface_mesh_spherical_parameterization;
 namespace po = boost::program_options;
@@ -124,23 +122,19 @@ int main(int argc, char** argv)
   std::stringstream list(methods_list);
   for(std::string name; std::getline(list, name, ',');)
   {
-    auto np_method = name == "stereographic" ? SMSP::Method::STEREOGRAPHIC
-                     : name == "two-hemispheres" ? SMSP::Method::TWO_HEMISPHERES : SMSP::Method::NULLSPACE;
     SMSP::Weight_type weights = SMSP::Weight_type::TUTTE;
     // "area" and "isometric": the Tutte map, then that distortion optimizer.
-    const bool area = name == "area", isometric = name == "isometric";
-    bool known = np_method != SMSP::Method::NULLSPACE || area || isometric;
-    known = weight_type_from_name(name, weights) || known;
-    if(!known) { std::cerr << "render_spheres: unknown method '" << name << "' (see --help)\n"; return 1; }
+    const bool optimized = name == "area" || name == "isometric";
+    const bool baseline = name == "stereographic" || name == "two-hemispheres";
+    if(!optimized && !baseline && !weight_type_from_name(name, weights))
+    { std::cerr << "render_spheres: unknown method '" << name << "' (see --help)\n"; return 1; }
     auto spm = mesh.add_property_map<V, K::Point_3>("v:smsp_sphere", K::Point_3(0, 0, 1)).first;
-    const auto np = SMSP::weight_type(weights, SMSP::method(np_method)).maximum_running_time(max_seconds);
-    const SMSP::Parameterization_result r =
-      area ? SMSP::parameterize(mesh, spm, SMSP::distortion_optimizer(SMSP::Area_preserving_optimizer<>(), np))
-      : isometric ? SMSP::parameterize(mesh, spm, SMSP::distortion_optimizer(SMSP::Isometric_optimizer<>(), np))
-                  : SMSP::parameterize(mesh, spm, np);
-    if(r.status != SMSP::OK && r.status != SMSP::ERROR_NOT_BIJECTIVE && r.status != SMSP::ERROR_NOT_CONVERGED)
-    { std::cerr << "render_spheres: " << name << ": " << r.message << "\n"; return 1; }
-    std::cout << name << ": " << r.message << "\n";
+    std::string message;
+    const SMSP::Error_code status =
+      map_to_sphere(mesh, spm, baseline ? name : "nullspace", weights, optimized ? name : "none", max_seconds, message);
+    if(status != SMSP::OK && status != SMSP::ERROR_NOT_BIJECTIVE && status != SMSP::ERROR_NOT_CONVERGED)
+    { std::cerr << "render_spheres: " << name << ": " << message << "\n"; return 1; }
+    std::cout << name << ": " << message << "\n";
     Method_run run{name, std::vector<Vec>(n), {}};
     for(V v : vertices(mesh)) run.sphere[v.idx()] = to_vec(spm[v]).normalized();
     if(textured)

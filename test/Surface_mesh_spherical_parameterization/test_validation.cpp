@@ -79,6 +79,9 @@ static void check_validation()
                 "not a number");
     expect_file(scratch("short.off", "OFF\n3 1 0\n0 0 zero\n"), SMSP::ERROR_FILE_TOO_SHORT,
                 "the OFF header promises 3 vertices and 1 faces, which take at least 34 bytes; the file has 19 bytes");
+    // Not a keyword, for the header check and the scan alike (the scan once read it as one).
+    expect_file(scratch("at_off.off", "@OFF\n3 1e90 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), SMSP::ERROR_MALFORMED_FILE,
+                "no valid OFF header");
     expect_file(scratch("unknown.xyz", "1 2 3\n"), SMSP::ERROR_MALFORMED_FILE, "unsupported");
 
     std::vector<std::string> flipped = lines;

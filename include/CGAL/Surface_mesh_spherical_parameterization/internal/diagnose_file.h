@@ -72,11 +72,10 @@ inline Validation_report scan_off(std::istream& in)
   Off_tokens tokens(in);
   std::string t;
   if(!tokens.next(t)) return fail(r, ERROR_MALFORMED_FILE, "no valid OFF header (counts of vertices, faces, edges)");
-  std::size_t numbers_per_vertex = 3;
-  const std::size_t off = t.size() >= 3 ? t.rfind("OFF") : std::string::npos;
-  const bool keyword = off != std::string::npos && off + 3 == t.size();
-  if(keyword && t.find('4') < off) ++numbers_per_vertex;
-  if(keyword && off > 0 && t[off - 1] == 'n')
+  const Off_keyword k = parse_off_keyword(t);
+  const bool keyword = k.found;
+  std::size_t numbers_per_vertex = k.homogeneous ? 4 : 3;
+  if(k.dimensional)
   {
     double d;
     if(!tokens.next(t) || !parse_number(t, d) || d < 1 || d != std::floor(d) || d > 1e6)

@@ -91,13 +91,11 @@ inline void skip_space_and_comments(std::istream& in)
   }
 }
 
-// Reads the keyword ([ST][C][N][4][n]OFF) and a following BINARY as CGAL's OFF scanner does.
-inline Off_keyword read_off_keyword(std::istream& in)
+// The keyword [ST][C][N][4][n]OFF in `word`, as CGAL's OFF scanner reads it; the header check
+// and scan_off() both read it here, so that they agree on which files have one.
+inline Off_keyword parse_off_keyword(const std::string& word)
 {
   Off_keyword k;
-  skip_space_and_comments(in);
-  std::string word;
-  while(std::isalnum(in.peek())) word.push_back(char(in.get()));
   std::size_t j = 0;
   if(word.compare(j, 2, "ST") == 0) { k.textures = true; j += 2; }
   if(j < word.size() && word[j] == 'C') { k.colors = true; ++j; }
@@ -105,6 +103,16 @@ inline Off_keyword read_off_keyword(std::istream& in)
   if(j < word.size() && word[j] == '4') { k.homogeneous = true; ++j; }
   if(j < word.size() && word[j] == 'n') { k.dimensional = true; ++j; }
   k.found = word.substr(j) == "OFF";
+  return k;
+}
+
+// Reads the keyword and a following BINARY as CGAL's OFF scanner does.
+inline Off_keyword read_off_keyword(std::istream& in)
+{
+  skip_space_and_comments(in);
+  std::string word;
+  while(std::isalnum(in.peek())) word.push_back(char(in.get()));
+  Off_keyword k = parse_off_keyword(word);
   if(!k.found) return k;
   skip_space_and_comments(in);
   if(std::isalpha(in.peek()))
