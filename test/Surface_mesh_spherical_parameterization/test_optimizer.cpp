@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <random>
 #include <vector>
 
 namespace SMSP = CGAL::Surface_mesh_spherical_parameterization;
@@ -147,8 +148,56 @@ static void check_lowers(const char* file, Optimizer optimizer, const char* name
              file << " " << name << ": less area distortion");
 }
 
+// The closed-form projected Hessian of both face energies against the eigendecomposition of
+// the Hessian by central differences of the gradient, on random maps (thin and nearly conformal
+// ones included).
+static void check_projected_hessian()
+{
+  namespace I = SMSP::internal;
+  std::mt19937 generator(7);
+  std::normal_distribution<double> normal(0, 1);
+  auto gradient = [](const auto& energy, const Eigen::Matrix2d& F) {
+    const I::Energy_terms e = energy(F.squaredNorm(), F.determinant() * F.determinant());
+    Eigen::Matrix2d cofactor;
+    cofactor << F(1, 1), -F(1, 0), -F(0, 1), F(0, 0);
+    const Eigen::Matrix2d g = 2 * e.ft * F + 2 * e.fd * F.determinant() * cofactor;
+    return Eigen::Vector4d(g(0, 0), g(1, 0), g(0, 1), g(1, 1));
+  };
+  double worst = 0;
+  for(int k = 0; k < 3000; ++k)
+  {
+    Eigen::Matrix2d F;
+    F << normal(generator), normal(generator), normal(generator), normal(generator);
+    if(k % 3 == 1) F.col(1) = Eigen::Vector2d(-F(1, 0), F(0, 0)) * (1 + 1e-6 * normal(generator));  // nearly conformal
+    if(k % 3 == 2) F.col(1) = F.col(0) * normal(generator) + 1e-3 * Eigen::Vector2d(-F(1, 0), F(0, 0));  // thin
+    if(F.determinant() < 0) F.col(0).swap(F.col(1));
+    const auto check = [&](const auto& energy) {
+      Eigen::Matrix4d H;
+      for(int j = 0; j < 4; ++j)
+      {
+        const double h = 1e-5 * F.determinant() / F.norm();  // the scale of the smaller singular value
+        Eigen::Matrix2d Fp = F, Fm = F;
+        Fp(j % 2, j / 2) += h;
+        Fm(j % 2, j / 2) -= h;
+        H.col(j) = (gradient(energy, Fp) - gradient(energy, Fm)) / (2 * h);
+      }
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eigen(0.5 * (H + H.transpose()));
+      const Eigen::Matrix4d expected =
+        eigen.eigenvectors() * eigen.eigenvalues().cwiseMax(0.).asDiagonal() * eigen.eigenvectors().transpose();
+      const Eigen::Matrix4d got =
+        I::projected_isotropic_hessian(F, energy(F.squaredNorm(), F.determinant() * F.determinant()));
+      worst = (std::max)(worst, (got - expected).norm() / expected.norm());
+    };
+    check(I::Area_terms());
+    check(I::Symmetric_dirichlet_terms());
+  }
+  std::cout << "projected Hessian: largest relative difference " << worst << std::endl;
+  SMSP_CHECK(worst < 1e-6, "projected Hessian in closed form: relative difference " << worst);
+}
+
 int main()
 {
+  check_projected_hessian();
   const char* meshes[] = {"data/dragknob.off", "data/spot.off"};
   for(const char* file : meshes)
   {

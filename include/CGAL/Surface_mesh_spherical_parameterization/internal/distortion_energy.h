@@ -132,12 +132,47 @@ inline bool make_equilateral_problem(std::vector<std::array<std::size_t, 3>> fac
 typedef Eigen::Matrix<double, 6, 1> Vector6;
 typedef Eigen::Matrix<double, 6, 6> Matrix6;
 
-template <int N>
-void project_positive_semidefinite(Eigen::Matrix<double, N, N>& H)
+inline void project_positive_semidefinite(Eigen::Matrix2d& H)
 {
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> eigen(H);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen;
+  eigen.computeDirect(H);
   if(eigen.eigenvalues().minCoeff() >= 0) return;
   H = eigen.eigenvectors() * eigen.eigenvalues().cwiseMax(0.).asDiagonal() * eigen.eigenvectors().transpose();
+}
+
+// The Hessian of e = f(t, d) in the entries of a 2x2 map F with det F > 0 (column by column;
+// t = |F|^2, d = det(F)^2), projected onto the positive semidefinite matrices in closed form.
+// Such an energy is isotropic, so with F = U diag(s1, s2) V^T the eigenvectors are the twist
+// and the flip U [0 -+1; 1 0] V^T / sqrt 2 and two scalings U diag(a) V^T, a an eigenvector of
+// the 2x2 Hessian in (s1, s2) (Smith, de Goes and Kim 2019): no iterative eigensolver per face.
+inline Eigen::Matrix4d projected_isotropic_hessian(const Eigen::Matrix2d& F, const Energy_terms& e)
+{
+  // The SVD of a 2x2 matrix from its conformal and anticonformal parts.
+  const double E = (F(0, 0) + F(1, 1)) / 2, D = (F(0, 0) - F(1, 1)) / 2, G = (F(1, 0) + F(0, 1)) / 2,
+               H = (F(1, 0) - F(0, 1)) / 2;
+  const double s1 = std::hypot(E, H) + std::hypot(D, G), s2 = F.determinant() / s1;  // not Q - R: it cancels on thin maps
+  const double a1 = std::atan2(G, D), a2 = std::atan2(H, E), phi = (a2 + a1) / 2, theta = (a2 - a1) / 2;
+  const Eigen::Vector2d u1(std::cos(phi), std::sin(phi)), u2(-u1[1], u1[0]);
+  const Eigen::Vector2d v1(std::cos(theta), -std::sin(theta)), v2(-v1[1], v1[0]);
+  auto mode = [](const Eigen::Matrix2d& M) { return Eigen::Vector4d(M(0, 0), M(1, 0), M(0, 1), M(1, 1)); };
+  const double p = s1 * s2, q1 = s1 * s1, q2 = s2 * s2;
+  Eigen::Matrix2d A;  // the Hessian in (s1, s2)
+  A(0, 0) = 2 * e.ft + 2 * q2 * e.fd + 4 * q1 * e.ftt + 8 * p * p * e.ftd + 4 * p * p * q2 * e.fdd;
+  A(1, 1) = 2 * e.ft + 2 * q1 * e.fd + 4 * q2 * e.ftt + 8 * p * p * e.ftd + 4 * p * p * q1 * e.fdd;
+  A(0, 1) = A(1, 0) = 4 * p * (e.ftt + (q1 + q2) * e.ftd + e.fd + p * p * e.fdd);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> scaling;
+  scaling.computeDirect(A);
+  const double twist = 2 * e.ft + 2 * p * e.fd, flip = 2 * e.ft - 2 * p * e.fd;
+  const Eigen::Vector4d T = mode(u2 * v1.transpose() - u1 * v2.transpose()) / std::sqrt(2.),
+                        L = mode(u2 * v1.transpose() + u1 * v2.transpose()) / std::sqrt(2.);
+  Eigen::Matrix4d out = (std::max)(twist, 0.) * T * T.transpose() + (std::max)(flip, 0.) * L * L.transpose();
+  for(int k = 0; k < 2; ++k)
+  {
+    const Eigen::Vector2d a = scaling.eigenvectors().col(k);
+    const Eigen::Vector4d S = mode(a[0] * u1 * v1.transpose() + a[1] * u2 * v2.transpose());
+    out += (std::max)(scaling.eigenvalues()[k], 0.) * S * S.transpose();
+  }
+  return out;
 }
 
 // The affine map of face f, J = [x_b - x_a, x_c - x_a] B^-1.
@@ -155,7 +190,7 @@ inline Eigen::Matrix<double, 3, 2> face_map(const Distortion_problem& p, const P
 // positive semidefinite matrices. E depends on J through q = (|j1|^2, |j2|^2, j1.j2). In the
 // frame of the chord triangle (u1, u2 in its plane, m normal), J = [F; z] with z = 0, and the
 // Hessian splits into the in-plane block of F (4x4) and the normal block of z (2S, with
-// dE = tr(S dG)): each is projected exactly. Returns false at zero area.
+// dE = tr(S dG)): each is projected exactly, the first in closed form. Returns false at zero area.
 template <typename Energy>
 bool face_energy(const Energy& energy, const Eigen::Matrix<double, 3, 2>& J, double& f, Vector6* g = nullptr,
                  Matrix6* H = nullptr)
@@ -174,28 +209,15 @@ bool face_energy(const Energy& energy, const Eigen::Matrix<double, 3, 2>& J, dou
   g->head<3>() = 2 * eq[0] * j1 + eq[2] * j2;
   g->tail<3>() = 2 * eq[1] * j2 + eq[2] * j1;
   if(!H) return true;
-  Eigen::Matrix3d Hq = e.ftt * dt * dt.transpose() + e.ftd * (dt * dd.transpose() + dd * dt.transpose())
-                       + e.fdd * dd * dd.transpose();
-  Hq(0, 1) += e.fd;
-  Hq(1, 0) += e.fd;
-  Hq(2, 2) -= 2 * e.fd;
   Eigen::Matrix2d S2;  // 2S
   S2 << 2 * eq[0], eq[2], eq[2], 2 * eq[1];
   Eigen::Matrix<double, 3, 2> U;
   U.col(0) = j1 / std::sqrt(q1);
   const Eigen::Vector3d m = normal / std::sqrt(d);
   U.col(1) = m.cross(U.col(0));
-  const Eigen::Vector2d f1 = U.transpose() * j1, f2 = U.transpose() * j2;
-  Eigen::Matrix<double, 3, 4> Dq = Eigen::Matrix<double, 3, 4>::Zero();
-  Dq.block<1, 2>(0, 0) = 2 * f1.transpose();
-  Dq.block<1, 2>(1, 2) = 2 * f2.transpose();
-  Dq.block<1, 2>(2, 0) = f2.transpose();
-  Dq.block<1, 2>(2, 2) = f1.transpose();
-  Eigen::Matrix4d HF = Dq.transpose() * Hq * Dq;
-  for(int k = 0; k < 2; ++k)
-    for(int l = 0; l < 2; ++l) HF.block<2, 2>(2 * k, 2 * l).diagonal().array() += S2(k, l);
-  project_positive_semidefinite<4>(HF);
-  project_positive_semidefinite<2>(S2);
+  const Eigen::Matrix2d F = U.transpose() * J;
+  const Eigen::Matrix4d HF = projected_isotropic_hessian(F, e);
+  project_positive_semidefinite(S2);
   const Eigen::Matrix3d mm = m * m.transpose();
   for(int k = 0; k < 2; ++k)
     for(int l = 0; l < 2; ++l)
