@@ -3,7 +3,7 @@
 // each optimizer the time of the optimize stage and its multiple of the solve, the ln-area and
 // quasi-conformal distortion before and after, the certificate, and the peak memory so far.
 //
-//   benchmark_optimize [--modes area,isometric] [--max-seconds S] [--shared DIR] [MESH ...]
+//   benchmark_optimize [--modes area,isometric] [--max-seconds S] [--input-steps N] [--shared DIR] [MESH ...]
 //
 // Without meshes: every .off of DIR (default ../shared/meshes, run from the repository root);
 // if DIR is absent, the bundled meshes. Run one at a time, Release build.
@@ -45,7 +45,7 @@ std::string measures(const SMSP::Distortion_measures& d)
   return fixed(d.log_area.mean, 3) + " | " + fixed(d.log_area.max, 2) + " | " + fixed(d.quasi_conformal.mean, 2);
 }
 
-void run(const std::string& file, const std::vector<std::string>& modes, double max_seconds)
+void run(const std::string& file, const std::vector<std::string>& modes, double max_seconds, std::size_t input_steps)
 {
   typedef std::chrono::steady_clock Clock;
   Mesh mesh;
@@ -66,6 +66,7 @@ void run(const std::string& file, const std::vector<std::string>& modes, double 
     std::copy(start.begin(), start.end(), spm.begin());
     SMSP::Optimizer_options options;
     options.max_seconds = max_seconds;
+    if(input_steps > 0) options.max_iterations = input_steps;
     const auto t = Clock::now();
     const SMSP::Optimization_report o =
       mode == "isometric"
@@ -94,11 +95,14 @@ int main(int argc, char** argv)
   keep_freed_memory();
   std::string modes_list = "area,isometric", shared = "../shared/meshes";
   double max_seconds = 300;
+  std::size_t input_steps = 0;
   std::vector<std::string> files;
   po::options_description options("benchmark_optimize [options] [MESH ...]");
   options.add_options()("help,h", "print this help")(
     "modes", po::value<std::string>(&modes_list), "optimizers to run: area, isometric (default both)")(
     "max-seconds", po::value<double>(&max_seconds), "time limit of the solve and of each optimization (default 300)")(
+    "input-steps", po::value<std::size_t>(&input_steps),
+    "most Newton steps on the input mesh (default the optimizers' Optimizer_options::max_iterations)")(
     "shared", po::value<std::string>(&shared), "folder of the development meshes (default ../shared/meshes)");
   po::variables_map vm;
   std::string error;
@@ -133,6 +137,6 @@ int main(int argc, char** argv)
                "optimize s | x solve | Newton steps (levels + input) | ln-area mean | ln-area max | QC mean | QC max | "
                "verdict | peak MB |\n|---|---:|---:|---|---:|---:|---:|---|---:|---:|---|---:|---:|---:|---:|---|---:|"
             << std::endl;
-  for(const std::string& f : files) run(f, modes, max_seconds);
+  for(const std::string& f : files) run(f, modes, max_seconds, input_steps);
   return 0;
 }
