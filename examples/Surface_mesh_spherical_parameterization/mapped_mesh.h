@@ -29,7 +29,7 @@ inline bool optimizer_name_is_known(const std::string& name)
 }
 
 // Maps `mesh` into `sphere` with `method` (nullspace, stereographic or two-hemispheres) and
-// `weights`, then the optimizer named `optimize`, each stage stopped after `max_seconds`.
+// `weights`, the solve stopped after `max_seconds`, then the optimizer named `optimize`.
 // Returns the status of parameterize(), with its message in `message`; the map is left in
 // `sphere` certified or not (the renderer shows what a method gives).
 CGAL::Surface_mesh_spherical_parameterization::Error_code

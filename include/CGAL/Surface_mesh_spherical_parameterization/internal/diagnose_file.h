@@ -73,7 +73,6 @@ inline Validation_report scan_off(std::istream& in)
   std::string t;
   if(!tokens.next(t)) return fail(r, ERROR_MALFORMED_FILE, "no valid OFF header (counts of vertices, faces, edges)");
   const Off_keyword k = parse_off_keyword(t);
-  const bool keyword = k.found;
   std::size_t numbers_per_vertex = k.homogeneous ? 4 : 3;
   if(k.dimensional)
   {
@@ -85,7 +84,7 @@ inline Validation_report scan_off(std::istream& in)
   // The counts follow the keyword; a file without one starts with them.
   double counts[3];
   for(int i = 0; i < 3; ++i)
-    if(((i > 0 || keyword) && !tokens.next(t)) || !parse_number(t, counts[i]))
+    if(((i > 0 || k.found) && !tokens.next(t)) || !parse_number(t, counts[i]))
       return fail(r, ERROR_MALFORMED_FILE, "no valid OFF header (counts of vertices, faces, edges)");
   const double nv = counts[0], nf = counts[1];
   if(nv < 0 || nf < 0 || nv != std::floor(nv) || nf != std::floor(nf))
