@@ -285,6 +285,24 @@ int main()
     SMSP_CHECK(r.status == SMSP::ERROR_NOT_CONVERGED && r.cancelled, "time limit: no build");
   }
 
+  // On one thread or two, the same map to the bit: on two, spot's 5,856 faces and the larger
+  // rounds of re-inserted vertices are split between the threads.
+  {
+    Mesh m = read("data/spot.off");
+    auto two = m.add_property_map<V, Point_3>("v:two").first;
+    auto one = m.add_property_map<V, Point_3>("v:one").first;
+    SMSP_CHECK(nullspace_map(m, two), "spot: nullspace map");
+    for(V v : vertices(m)) one[v] = two[v];
+    const SMSP::Optimization_report r2 = SMSP::Area_preserving_optimizer<CGAL::Default, CGAL::Parallel_tag>().optimize(
+      m, get(CGAL::vertex_index, m), m.points(), two);
+    const SMSP::Optimization_report r1 = SMSP::Area_preserving_optimizer<CGAL::Default, CGAL::Sequential_tag>().optimize(
+      m, get(CGAL::vertex_index, m), m.points(), one);
+    std::size_t different = 0;
+    for(V v : vertices(m)) different += one[v] != two[v];
+    SMSP_CHECK(r1.is_valid() && r2.is_valid() && r1.iterations == r2.iterations && different == 0,
+               "spot: the same map on one thread and two (" << different << " vertices differ)");
+  }
+
   // A tube 10 circumferences long: its nullspace map would shrink the far end by about
   // exp(-2 pi 10), beyond double precision; the optimizer builds a certified map of it.
   {

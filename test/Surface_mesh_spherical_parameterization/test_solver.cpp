@@ -476,6 +476,7 @@ static void test_block_ldlt()
     A.setFromTriplets(entries.begin(), entries.end());
     const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(2 * n, -1, 2);
     SMSP::Block_LDLT ldlt;
+    ldlt.nested_dissection_blocks() = n + 1;  // AMD here, nested dissection below
     ldlt.analyzePattern(A);
     ldlt.factorize(A);
     Eigen::SimplicialLDLT<Sparse> scalar(A);
@@ -489,6 +490,7 @@ static void test_block_ldlt()
     // The supernodes and the order of the sums do not depend on the threads: the same bits.
     SMSP::Block_LDLT one_thread;
     one_thread.parallel_blocks() = 2 * n;
+    one_thread.nested_dissection_blocks() = n + 1;
     one_thread.analyzePattern(A);
     one_thread.factorize(A);
     SMSP_CHECK(one_thread.rows_on_second_thread() == 0 && one_thread.info() == Eigen::Success

@@ -112,10 +112,10 @@ public:
   int& parallel_blocks() { return m_parallel_blocks; }
 
   /// the number of blocks from which a block graph is ordered by METIS's nested dissection
-  /// instead of AMD, when compiled with METIS; 50,000 by default, to read or change. Smaller
-  /// graphs are ordered more often (whenever the Newton steps freeze other vertices), and there
-  /// AMD's cheaper ordering pays: horse's 48,484 blocks factor in 0.08 s instead of 0.12 s after
-  /// nested dissection, but its first analysis takes 0.39 s instead of 0.22 s.
+  /// instead of AMD, when compiled with METIS; 10,000 by default, to read or change. Nested
+  /// dissection takes about six times as long as AMD (horse's 48,485 blocks: 0.17 s against
+  /// 0.03 s) but its factors are cheaper (0.078 s against 0.122 s a factorization), so it pays
+  /// on the graphs that are factored often; below 10,000 blocks both factor alike.
   std::size_t& nested_dissection_blocks() { return m_nested_dissection_blocks; }
 
   /// true if the last ordering computed was METIS's nested dissection.
@@ -757,7 +757,7 @@ private:
   std::vector<Index> m_supernode_schedule[3];            // of the two threads, then above them
   std::vector<double> m_panel;
   Index m_parallel_blocks = 10000;   // smaller matrices are factored on one thread
-  std::size_t m_nested_dissection_blocks = 50000;
+  std::size_t m_nested_dissection_blocks = 10000;
   bool m_nested_dissection = false;
   Blocks m_pivot, m_pivot_inverse;
 };

@@ -12,6 +12,7 @@
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/optimize_spherical_map.h>
 
 #include <CGAL/Default.h>
+#include <CGAL/tags.h>
 
 namespace CGAL {
 namespace Surface_mesh_spherical_parameterization {
@@ -34,15 +35,20 @@ namespace Surface_mesh_spherical_parameterization {
 /// \tparam SparseLinearAlgebraTraits_d a model of `SparseLinearAlgebraWithFactorTraits_d` for
 ///         symmetric positive definite systems; `%Default` is
 ///         `Eigen_pattern_reusing_solver_traits<Block_LDLT>`
+/// \tparam ConcurrencyTag `CGAL::Parallel_tag` (default): on meshes of at least 4,096 faces,
+///         each Newton step assembles its system and evaluates its trial steps on two threads,
+///         and `Block_LDLT` factors large matrices on two threads, where the machine has two
+///         cores; `CGAL::Sequential_tag`: everything on one thread. The map is the same to the
+///         bit either way.
 ///
 /// \cgalModels `SphericalMapOptimizer`
-template <typename SparseLinearAlgebraTraits_d = CGAL::Default>
+template <typename SparseLinearAlgebraTraits_d = CGAL::Default, typename ConcurrencyTag = CGAL::Parallel_tag>
 class Isometric_optimizer
 #ifndef DOXYGEN_RUNNING
-  : public internal::Sphere_map_optimizer_base<SparseLinearAlgebraTraits_d, internal::Symmetric_dirichlet_terms>
+  : public internal::Sphere_map_optimizer_base<SparseLinearAlgebraTraits_d, internal::Symmetric_dirichlet_terms, ConcurrencyTag>
 #endif
 {
-  typedef internal::Sphere_map_optimizer_base<SparseLinearAlgebraTraits_d, internal::Symmetric_dirichlet_terms> Base;
+  typedef internal::Sphere_map_optimizer_base<SparseLinearAlgebraTraits_d, internal::Symmetric_dirichlet_terms, ConcurrencyTag> Base;
 
 public:
 #ifndef DOXYGEN_RUNNING

@@ -45,11 +45,12 @@ inline std::vector<double> level_face_areas(const Spherical_system& s, const std
 // never squeezed (the nullspace map of a tube shrinks exponentially with its length). A level
 // whose coarse triangles have no area in 3D (points of the input on a line) is not optimized.
 // Returns false if the build stopped before the input mesh (`stop()`); x then holds no map.
+// With `parallel`, the Newton steps loop over the faces on two threads (Sphere_map_newton).
 template <typename LinearSolver, typename Energy, typename Stop>
 bool optimize_coarse_to_fine(std::vector<Collapse_hierarchy::Ring> rings, const Positions& mesh,
                              const Energy& energy, const Area_terms& level_energy, double growth, std::size_t level_iterations,
                              std::size_t max_iterations, double relative_tolerance, double level_tolerance,
-                             LinearSolver& solver,
+                             LinearSolver& solver, bool parallel,
                              Positions& x, Coarse_to_fine_counts& counts, Stop stop)
 {
   typedef Collapse_hierarchy::Index Index;
@@ -106,7 +107,7 @@ bool optimize_coarse_to_fine(std::vector<Collapse_hierarchy::Ring> rings, const 
     else
       made = make_equilateral_problem(s.faces, level_face_areas(s, level_vertices, lumped), problem);
     if(!made) continue;
-    Sphere_map_newton<LinearSolver> newton(problem, s.n, solver);
+    Sphere_map_newton<LinearSolver> newton(problem, s.n, solver, parallel);
     // Every round, the re-inserted vertices move off the spots where they were placed (beside
     // the vertex they were collapsed into, with faces of almost no area), so that the next
     // round has room to insert.

@@ -13,6 +13,7 @@
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/Collapse_hierarchy.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/Stop_condition.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/coarse_to_fine_optimization.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/internal/concurrency.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/verify.h>
 
 #include <CGAL/Default.h>
@@ -30,12 +31,13 @@ namespace internal {
 // with `use_start`, the map in `spm` must be certified (else ERROR_NOT_BIJECTIVE, untouched);
 // the map is built coarse to fine (optimize_coarse_to_fine()), and if the start has the lower
 // energy, Newton steps continue from the start instead. Every accepted iterate keeps every face
-// positive; the result is certified again before it is written.
+// positive; the result is certified again before it is written. With `parallel`, the loops
+// over the faces of the Newton steps run on two threads.
 template <typename LinearSolver, typename Energy, typename TriangleMesh, typename VertexIndexMap,
           typename VertexPointMap, typename VertexSphereMap>
 Optimization_report optimize_spherical_map(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm,
                                            VertexSphereMap spm, bool use_start, const Energy& energy,
-                                           const Optimizer_options& options, LinearSolver& solver)
+                                           const Optimizer_options& options, LinearSolver& solver, bool parallel)
 {
   typedef typename boost::property_traits<VertexSphereMap>::value_type Point;
   const auto begin = std::chrono::steady_clock::now();
@@ -80,7 +82,7 @@ Optimization_report optimize_spherical_map(const TriangleMesh& tm, VertexIndexMa
   const bool built = optimize_coarse_to_fine(
     counterclockwise_rings(tm, vim, boost::static_property_map<double>(1.)), mesh, energy, Area_terms(), options.growth,
     options.max_level_iterations, options.max_iterations, 0.1 * options.level_tolerance, options.level_tolerance,
-    solver, x, counts, stop);
+    solver, parallel, x, counts, stop);
   report.iterations = counts.iterations;
   report.level_iterations = counts.level_iterations;
   report.levels = counts.levels;
@@ -96,7 +98,7 @@ Optimization_report optimize_spherical_map(const TriangleMesh& tm, VertexIndexMa
       // The start is the better map (or the build did not finish): Newton steps from it.
       report.kept_start = true;
       x = start;
-      Sphere_map_newton<LinearSolver> newton(problem, n, solver);
+      Sphere_map_newton<LinearSolver> newton(problem, n, solver, parallel);
       const auto r = newton.run(energy, x, built ? options.max_iterations : 0, 0.1 * options.level_tolerance, stop);
       report.iterations = r.iterations;
       report.energy = r.energy;
@@ -129,7 +131,7 @@ Optimization_report optimize_spherical_map(const TriangleMesh& tm, VertexIndexMa
 
 // The members the optimizer models share: limits, linear solver, energy, optimize() and build()
 // (documented by the concept SphericalMapOptimizer).
-template <typename SparseLinearAlgebraTraits_d, typename Energy>
+template <typename SparseLinearAlgebraTraits_d, typename Energy, typename ConcurrencyTag>
 class Sphere_map_optimizer_base
 {
 public:
@@ -138,20 +140,24 @@ public:
 
   Sphere_map_optimizer_base(const Optimizer_options& options, const Linear_solver& linear_solver)
     : m_options(options), m_linear_solver(linear_solver)
-  {}
+  {
+    if(!is_parallel<ConcurrencyTag>()) make_sequential(m_linear_solver);
+  }
 
   Optimizer_options& options() { return m_options; }
 
   template <typename TriangleMesh, typename VertexIndexMap, typename VertexPointMap, typename VertexSphereMap>
   Optimization_report optimize(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm, VertexSphereMap spm)
   {
-    return optimize_spherical_map(tm, vim, vpm, spm, true, m_energy, m_options, m_linear_solver);
+    return optimize_spherical_map(tm, vim, vpm, spm, true, m_energy, m_options, m_linear_solver,
+                                  is_parallel<ConcurrencyTag>());
   }
 
   template <typename TriangleMesh, typename VertexIndexMap, typename VertexPointMap, typename VertexSphereMap>
   Optimization_report build(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm, VertexSphereMap spm)
   {
-    return optimize_spherical_map(tm, vim, vpm, spm, false, m_energy, m_options, m_linear_solver);
+    return optimize_spherical_map(tm, vim, vpm, spm, false, m_energy, m_options, m_linear_solver,
+                                  is_parallel<ConcurrencyTag>());
   }
 
 protected:

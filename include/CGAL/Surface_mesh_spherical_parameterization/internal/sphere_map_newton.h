@@ -7,8 +7,10 @@
 #define CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_INTERNAL_SPHERE_MAP_NEWTON_H
 
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/distortion_energy.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/internal/two_halves.h>
 
 #include <CGAL/Eigen_sparse_matrix.h>
+#include <CGAL/assertions.h>
 #include <CGAL/Eigen_vector.h>
 
 #include <Eigen/Dense>
@@ -29,7 +31,8 @@ namespace internal {
 // projected Hessian in the tangent planes (2 unknowns a vertex, 2x2 blocks on the pattern of
 // the edge graph), damped, and searches along it, each position renormalized, accepting a step
 // only if it lowers the energy and keeps every face positive (exact test). So every iterate is
-// a valid spherical triangulation when the start is one.
+// a valid spherical triangulation when the start is one. With `parallel`, the loops over the
+// faces (assembly, energies, exact tests) run in two halves on two threads, with the same result.
 template <typename LinearSolver>
 class Sphere_map_newton
 {
@@ -44,8 +47,8 @@ public:
     bool solver_failed = false;
   };
 
-  Sphere_map_newton(const Distortion_problem& p, std::size_t n, LinearSolver& solver)
-    : m_p(p), m_n(n), m_solver(solver)
+  Sphere_map_newton(const Distortion_problem& p, std::size_t n, LinearSolver& solver, bool parallel)
+    : m_p(p), m_n(n), m_solver(solver), m_parallel(parallel)
   {
     build_stars();
   }
@@ -56,7 +59,7 @@ public:
   Result run(const Energy& energy, Positions& x, std::size_t max_iterations, double relative_tolerance, Stop stop)
   {
     Result r;
-    r.start_energy = r.energy = total_energy(m_p, energy, x);
+    r.start_energy = r.energy = energy_at(energy, x);
     if(!std::isfinite(r.energy)) return r;
     int slow = 0;
     while(r.iterations < max_iterations && !stop())
@@ -70,19 +73,58 @@ public:
     return r;
   }
 
-  // Gauss-Seidel sweeps over `vertices`: each moves alone by Newton steps on the energy of its
-  // faces, a step accepted if it lowers that energy and keeps its faces positive (exact test).
-  // Cheap, and it moves re-inserted vertices off the spots where they were placed (beside the
-  // vertex they were collapsed into, with faces of almost no area).
+  // Sweeps over `vertices`, pairwise not adjacent (a round of the collapse hierarchy): each
+  // moves alone by Newton steps on the energy of its faces, a step accepted if it lowers that
+  // energy and keeps its faces positive (exact test). Cheap, and it moves re-inserted vertices
+  // off the spots where they were placed (beside the vertex they were collapsed into, with
+  // faces of almost no area). As no two share a face, each moves whatever the others do: the
+  // vertices go one after the other, in two halves on two threads when parallel.
   template <typename Energy>
   void local_sweeps(const Energy& energy, Positions& x, const std::vector<std::size_t>& vertices, int sweeps) const
   {
-    for(int sweep = 0; sweep < sweeps; ++sweep)
-      for(std::size_t v : vertices)
-        for(int it = 0; it < 10 && local_step(energy, x, v); ++it) {}
+    CGAL_assertion(pairwise_apart(vertices));
+    on_two_halves(vertices.size(), m_parallel, [&](int, std::size_t begin, std::size_t end) {
+      for(std::size_t k = begin; k < end; ++k)
+        for(int sweep = 0; sweep < sweeps; ++sweep)
+          for(int it = 0; it < 10 && local_step(energy, x, vertices[k]); ++it) {}
+    }, 256);
   }
 
 private:
+  // The energy at x: the sum of the two halves of the faces.
+  template <typename Energy>
+  double energy_at(const Energy& energy, const Positions& x) const
+  {
+    double sum[2] = {0, 0};
+    on_two_halves(m_p.faces.size(), m_parallel, [&](int part, std::size_t begin, std::size_t end) {
+      for(std::size_t f = begin; f < end && sum[part] < std::numeric_limits<double>::infinity(); ++f)
+        sum[part] += face_value(m_p, energy, x, f);
+    });
+    return sum[0] + sum[1];
+  }
+
+  bool all_positive(const Positions& x) const
+  {
+    bool positive[2] = {true, true};
+    on_two_halves(m_p.faces.size(), m_parallel, [&](int part, std::size_t begin, std::size_t end) {
+      for(std::size_t f = begin; f < end && positive[part]; ++f)
+        positive[part] = is_positive(x[m_p.faces[f][0]], x[m_p.faces[f][1]], x[m_p.faces[f][2]]);
+    });
+    return positive[0] && positive[1];
+  }
+
+  // True if no face has two of `vertices`.
+  bool pairwise_apart(const std::vector<std::size_t>& vertices) const
+  {
+    std::vector<char> in(m_n, 0);
+    for(std::size_t v : vertices) in[v] = 1;
+    for(std::size_t v : vertices)
+      for(std::size_t k = m_star_offset[v]; k < m_star_offset[v + 1]; ++k)
+        for(std::size_t u : m_p.faces[m_star[k] / 3])
+          if(u != v && in[u]) return false;
+    return true;
+  }
+
   // The energy of the faces around v, with v at p.
   template <typename Energy>
   double star_energy(const Energy& energy, Positions& x, std::size_t v, const Eigen::Vector3d& p) const
@@ -226,29 +268,46 @@ private:
     build_pattern();
     std::vector<Eigen::Matrix<double, 3, 2>> T(m_n);
     for(std::size_t i = 0; i < m_n; ++i) T[i] = tangent_basis(x[i]);
-    std::vector<double> value(m_inner.size(), 0.);
-    Eigen::VectorXd g = Eigen::VectorXd::Zero(2 * m_n);
-    std::vector<Eigen::Vector3d> g3(m_n, Eigen::Vector3d::Zero());
-    for(std::size_t f = 0; f < m_p.faces.size(); ++f)
+    // Each half of the faces sums into its own arrays; the second is added to the first.
+    struct Sums
     {
-      const auto& v = m_p.faces[f];
-      const Eigen::Matrix<double, 3, 2>* Tf[3] = {&T[v[0]], &T[v[1]], &T[v[2]]};
-      Face_terms terms;
-      if(!face_terms(m_p, energy, x, f, Tf, terms)) return false;
-      for(int a = 0; a < 3; ++a)
+      std::vector<double> value;
+      Eigen::VectorXd g;
+      std::vector<Eigen::Vector3d> g3;
+      bool ok = true;
+    } sums[2];
+    on_two_halves(m_p.faces.size(), m_parallel, [&](int part, std::size_t begin, std::size_t end) {
+      Sums& sum = sums[part];
+      sum.value.assign(m_inner.size(), 0.);
+      sum.g = Eigen::VectorXd::Zero(2 * m_n);
+      sum.g3.assign(m_n, Eigen::Vector3d::Zero());
+      for(std::size_t f = begin; f < end && sum.ok; ++f)
       {
-        g.segment<2>(2 * v[a]) += terms.g.segment<2>(2 * a);
-        g3[v[a]] += terms.g3[a];
-        for(int b = 0; b < 3; ++b)
+        const auto& v = m_p.faces[f];
+        const Eigen::Matrix<double, 3, 2>* Tf[3] = {&T[v[0]], &T[v[1]], &T[v[2]]};
+        Face_terms terms;
+        sum.ok = face_terms(m_p, energy, x, f, Tf, terms);
+        for(int a = 0; a < 3 && sum.ok; ++a)
         {
-          const int k = m_slot[9 * f + 3 * a + b], stride = column_length(v[b]);
-          value[k] += terms.H(2 * a, 2 * b);
-          value[k + 1] += terms.H(2 * a + 1, 2 * b);
-          value[k + stride] += terms.H(2 * a, 2 * b + 1);
-          value[k + stride + 1] += terms.H(2 * a + 1, 2 * b + 1);
+          sum.g.template segment<2>(2 * v[a]) += terms.g.segment<2>(2 * a);
+          sum.g3[v[a]] += terms.g3[a];
+          for(int b = 0; b < 3; ++b)
+          {
+            const int k = m_slot[9 * f + 3 * a + b], stride = column_length(v[b]);
+            sum.value[k] += terms.H(2 * a, 2 * b);
+            sum.value[k + 1] += terms.H(2 * a + 1, 2 * b);
+            sum.value[k + stride] += terms.H(2 * a, 2 * b + 1);
+            sum.value[k + stride + 1] += terms.H(2 * a + 1, 2 * b + 1);
+          }
         }
       }
-    }
+    });
+    if(!sums[0].ok || !sums[1].ok) return false;
+    std::vector<double>& value = sums[0].value;
+    for(std::size_t k = 0; k < value.size(); ++k) value[k] += sums[1].value[k];
+    const Eigen::VectorXd g = sums[0].g + sums[1].g;
+    std::vector<Eigen::Vector3d>& g3 = sums[0].g3;
+    for(std::size_t i = 0; i < m_n; ++i) g3[i] += sums[1].g3[i];
     // The curvature of the spheres, where it makes the Hessian more positive.
     double mean_diagonal = 0;
     for(std::size_t i = 0; i < m_n; ++i)
@@ -284,12 +343,12 @@ private:
     const double cap = 0.5 / longest;
     auto trial = [&](double t, Positions& p) {
       for(std::size_t i = 0; i < m_n; ++i) p[i] = (x[i] + t * d[i]).normalized();
-      return total_energy(m_p, energy, p);
+      return energy_at(energy, p);
     };
     for(double t = (std::min)(1., cap); t > 1e-12; t *= 0.5)
     {
       const double e = trial(t, y);
-      if(!(e <= current + 1e-4 * t * slope && e < current && all_faces_positive(m_p.faces, y))) continue;
+      if(!(e <= current + 1e-4 * t * slope && e < current && all_positive(y))) continue;
       // Levenberg-Marquardt damping: less after a full step, more after a short one (the
       // projected Hessian is singular where eigenvalues were clipped, and its steps too long).
       m_damping = t == 1 ? (std::max)(1e-8, m_damping / 4) : (std::min)(1e4, m_damping * 4);
@@ -297,7 +356,7 @@ private:
       for(double longer = 2 * t; t == 1 && longer <= cap; longer *= 2)
       {
         const double ez = trial(longer, z);
-        if(!(ez < best) || !all_faces_positive(m_p.faces, z)) break;
+        if(!(ez < best) || !all_positive(z)) break;
         best = ez;
         y.swap(z);
       }
@@ -340,6 +399,7 @@ private:
   const Distortion_problem& m_p;
   std::size_t m_n;
   LinearSolver& m_solver;
+  bool m_parallel;
   std::vector<int> m_outer, m_inner, m_slot, m_diagonal;  // the pattern of the 2n x 2n system
   std::vector<std::size_t> m_star_offset, m_star;         // per vertex: 3 f + corner of its faces
   double m_damping = 1e-4;
