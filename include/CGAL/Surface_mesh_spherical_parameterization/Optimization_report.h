@@ -23,7 +23,7 @@ namespace Surface_mesh_spherical_parameterization {
 struct Optimizer_options
 {
   /// Newton steps on the input mesh; each is one factorization of a 2n x 2n system.
-  std::size_t max_iterations = 60;
+  std::size_t max_iterations = 80;
   /// Newton steps on each coarser level of the build.
   std::size_t max_level_iterations = 20;
   /// the optimization of a level stops once three steps in a row each lowered the energy by

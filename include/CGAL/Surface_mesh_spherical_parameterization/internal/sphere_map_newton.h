@@ -10,8 +10,8 @@
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/two_halves.h>
 
 #include <CGAL/Eigen_sparse_matrix.h>
-#include <CGAL/assertions.h>
 #include <CGAL/Eigen_vector.h>
+#include <CGAL/assertions.h>
 
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
