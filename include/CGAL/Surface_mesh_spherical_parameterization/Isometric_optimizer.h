@@ -35,11 +35,12 @@ namespace Surface_mesh_spherical_parameterization {
 /// \tparam SparseLinearAlgebraTraits_d a model of `SparseLinearAlgebraWithFactorTraits_d` for
 ///         symmetric positive definite systems; `%Default` is
 ///         `Eigen_pattern_reusing_solver_traits<Block_LDLT>`
-/// \tparam ConcurrencyTag `CGAL::Parallel_tag` (default): on meshes of at least 4,096 faces,
+/// \tparam ConcurrencyTag `CGAL::Parallel_tag` (default): on levels of at least 4,096 faces,
 ///         each Newton step assembles its system and evaluates its trial steps on two threads,
-///         and `Block_LDLT` factors large matrices on two threads, where the machine has two
-///         cores; `CGAL::Sequential_tag`: everything on one thread. The map is the same to the
-///         bit either way.
+///         the re-inserted vertices of a round move on two threads, and `Block_LDLT` factors
+///         large matrices on two threads, where the machine has two cores;
+///         `CGAL::Sequential_tag`: everything on one thread. The map is the same to the bit
+///         either way.
 ///
 /// \cgalModels `SphericalMapOptimizer`
 template <typename SparseLinearAlgebraTraits_d = CGAL::Default, typename ConcurrencyTag = CGAL::Parallel_tag>
