@@ -326,7 +326,7 @@ int main()
     std::cout << "four limbs, " << num_vertices(body) << " vertices: " << r.message << "; ln-area mean "
               << d.log_area.mean << " max " << d.log_area.max << std::endl;
     // Certified, and far below the nullspace map's energy; the bounds the tube meets are not met
-    // here (ln-area mean 1.15, max 3.24: see the manual, section Maps of Low Distortion).
+    // here (see the manual, section Maps of Low Distortion).
     SMSP_CHECK(r.is_valid() && r.optimization.energy < 1e-10 * r.optimization.start_energy,
                "four limbs: certified, energy " << r.optimization.start_energy << " -> " << r.optimization.energy);
   }
