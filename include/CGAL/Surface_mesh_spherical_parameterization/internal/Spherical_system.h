@@ -6,6 +6,8 @@
 #ifndef CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_INTERNAL_SPHERICAL_SYSTEM_H
 #define CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_INTERNAL_SPHERICAL_SYSTEM_H
 
+#include <CGAL/Surface_mesh_spherical_parameterization/internal/two_halves.h>
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -258,13 +260,18 @@ double follow_weight_path(double t, double dt, Positions& y, Solve solve, Stop m
   return t;
 }
 
-// Exact test that every face of `faces` is positively oriented around the origin; stops at the
-// first that is not (most trial steps of the line searches that fail it turn faces over).
-inline bool all_faces_positive(const std::vector<std::array<std::size_t, 3>>& faces, const Positions& x)
+// Exact test that every face of `faces` is positively oriented around the origin; each half of
+// the faces stops at the first that is not (most trial steps of the line searches that fail it
+// turn faces over). With `parallel`, the two halves run on two threads.
+inline bool all_faces_positive(const std::vector<std::array<std::size_t, 3>>& faces, const Positions& x,
+                               bool parallel = false)
 {
-  for(const auto& f : faces)
-    if(!is_positive(x[f[0]], x[f[1]], x[f[2]])) return false;
-  return true;
+  bool positive[2] = {true, true};
+  on_two_halves(faces.size(), parallel, [&](int part, std::size_t begin, std::size_t end) {
+    for(std::size_t f = begin; f < end && positive[part]; ++f)
+      positive[part] = is_positive(x[faces[f][0]], x[faces[f][1]], x[faces[f][2]]);
+  });
+  return positive[0] && positive[1];
 }
 
 // Exact number of faces that are not positively oriented around the origin.

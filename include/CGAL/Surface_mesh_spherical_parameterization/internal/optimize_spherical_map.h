@@ -86,13 +86,13 @@ Optimization_report optimize_spherical_map(const TriangleMesh& tm, VertexIndexMa
   report.iterations = counts.iterations;
   report.level_iterations = counts.level_iterations;
   report.levels = counts.levels;
-  double built_energy = built ? total_energy(problem, energy, x) : std::numeric_limits<double>::infinity();
-  if(!(built_energy < std::numeric_limits<double>::infinity()) || !all_faces_positive(problem.faces, x))
+  double built_energy = built ? total_energy(problem, energy, x, parallel) : std::numeric_limits<double>::infinity();
+  if(!(built_energy < std::numeric_limits<double>::infinity()) || !all_faces_positive(problem.faces, x, parallel))
     built_energy = std::numeric_limits<double>::infinity();
   report.energy = built_energy;
   if(use_start)
   {
-    report.start_energy = total_energy(problem, energy, start);
+    report.start_energy = total_energy(problem, energy, start, parallel);
     if(!(built_energy < report.start_energy))
     {
       // The start is the better map (or the build did not finish): Newton steps from it.

@@ -59,7 +59,7 @@ public:
   Result run(const Energy& energy, Positions& x, std::size_t max_iterations, double relative_tolerance, Stop stop)
   {
     Result r;
-    r.start_energy = r.energy = energy_at(energy, x);
+    r.start_energy = r.energy = total_energy(m_p, energy, x, m_parallel);
     if(!std::isfinite(r.energy)) return r;
     int slow = 0;
     while(r.iterations < max_iterations && !stop())
@@ -91,28 +91,6 @@ public:
   }
 
 private:
-  // The energy at x: the sum of the two halves of the faces.
-  template <typename Energy>
-  double energy_at(const Energy& energy, const Positions& x) const
-  {
-    double sum[2] = {0, 0};
-    on_two_halves(m_p.faces.size(), m_parallel, [&](int part, std::size_t begin, std::size_t end) {
-      for(std::size_t f = begin; f < end && sum[part] < std::numeric_limits<double>::infinity(); ++f)
-        sum[part] += face_value(m_p, energy, x, f);
-    });
-    return sum[0] + sum[1];
-  }
-
-  bool all_positive(const Positions& x) const
-  {
-    bool positive[2] = {true, true};
-    on_two_halves(m_p.faces.size(), m_parallel, [&](int part, std::size_t begin, std::size_t end) {
-      for(std::size_t f = begin; f < end && positive[part]; ++f)
-        positive[part] = is_positive(x[m_p.faces[f][0]], x[m_p.faces[f][1]], x[m_p.faces[f][2]]);
-    });
-    return positive[0] && positive[1];
-  }
-
   // True if no face has two of `vertices`.
   bool pairwise_apart(const std::vector<std::size_t>& vertices) const
   {
@@ -343,12 +321,12 @@ private:
     const double cap = 0.5 / longest;
     auto trial = [&](double t, Positions& p) {
       for(std::size_t i = 0; i < m_n; ++i) p[i] = (x[i] + t * d[i]).normalized();
-      return energy_at(energy, p);
+      return total_energy(m_p, energy, p, m_parallel);
     };
     for(double t = (std::min)(1., cap); t > 1e-12; t *= 0.5)
     {
       const double e = trial(t, y);
-      if(!(e <= current + 1e-4 * t * slope && e < current && all_positive(y))) continue;
+      if(!(e <= current + 1e-4 * t * slope && e < current && all_faces_positive(m_p.faces, y, m_parallel))) continue;
       // Levenberg-Marquardt damping: less after a full step, more after a short one (the
       // projected Hessian is singular where eigenvalues were clipped, and its steps too long).
       m_damping = t == 1 ? (std::max)(1e-8, m_damping / 4) : (std::min)(1e4, m_damping * 4);
@@ -356,7 +334,7 @@ private:
       for(double longer = 2 * t; t == 1 && longer <= cap; longer *= 2)
       {
         const double ez = trial(longer, z);
-        if(!(ez < best) || !all_positive(z)) break;
+        if(!(ez < best) || !all_faces_positive(m_p.faces, z, m_parallel)) break;
         best = ez;
         y.swap(z);
       }
