@@ -180,13 +180,14 @@ private:
     Multilevel_solver first(*this), second(*this);
     second.m_growth = m_second_growth;
     second.m_linear_solver = Linear_solver();  // copies of a traits object may share its factorization
-    const One_thread one_thread[2] = {One_thread(first.m_linear_solver), One_thread(second.m_linear_solver)};
+    One_thread one_thread[2] = {One_thread(first.m_linear_solver), One_thread(second.m_linear_solver)};
     for(int k = 0; k < 2; ++k)
     {
       Multilevel_solver& solver = k == 0 ? first : second;
       solver.m_options = race.options(k);
       solver.m_race = &race;
       solver.m_race_index = k;
+      solver.m_one_thread = &one_thread[k];
     }
     internal::Positions y;
     Solver_report r[2];
@@ -202,6 +203,7 @@ private:
         error[k] = std::current_exception();
         race.cancel();
       }
+      race.ended(k);
     };
     if(internal::is_parallel<ConcurrencyTag>())
     {
@@ -257,7 +259,8 @@ private:
   }
 
   // While two solves race, each factors on one thread: with two each, four threads would
-  // compete for the two cores. The linear solver of the first is the user's, restored after.
+  // compete for the two cores. The linear solver of the first is the user's, restored after,
+  // or as soon as the other solve has ended (by the thread that uses it, see count_work()).
   struct One_thread
   {
     explicit One_thread(Linear_solver& solver) : blocks(internal::parallel_blocks_of(solver))
@@ -267,9 +270,11 @@ private:
       *blocks = (std::numeric_limits<int>::max)();
     }
     One_thread(const One_thread&) = delete;
-    ~One_thread()
+    ~One_thread() { restore(); }
+    void restore()
     {
       if(blocks) *blocks = saved;
+      blocks = nullptr;
     }
     int* blocks = nullptr;
     int saved = 0;
@@ -280,7 +285,11 @@ private:
   // factorization of the input level about 0.3 s on one thread, a trial step or a sweep 10 ms).
   void count_work(std::size_t vertices, double factorizations, double trials, double sweeps = 0)
   {
-    if(m_race) m_race->add_work(m_race_index, double(vertices) * (factorizations + (trials + sweeps) / 30));
+    if(!m_race) return;
+    m_race->add_work(m_race_index, double(vertices) * (factorizations + (trials + sweeps) / 30));
+    // Once the other solve has ended, this one factors on both cores again: the same bits
+    // (Block_LDLT), in less time where the loser finishes its work or the winner runs alone.
+    if(m_one_thread && m_race->has_ended(1 - m_race_index)) m_one_thread->restore();
   }
 
   // One coarse-to-fine solve; `r` holds the counts of an earlier run, for the limits.
@@ -601,6 +610,7 @@ private:
   double m_second_growth = 3;
   internal::Hierarchy_race* m_race = nullptr;  // set in the two copies that race
   int m_race_index = 0;
+  One_thread* m_one_thread = nullptr;  // the racing copy's factorization on one thread
   // The residual at which a level below the input mesh is solved. Looser ends the crawl of
   // some coarse levels, but gives the next level a start farther from its solution; the steps
   // of every level depend on it chaotically (see the manual's Implementation History). 1e-6

@@ -33,6 +33,10 @@ public:
   bool lost(int k) const { return m_cancelled.load() || m_work[k].load() > m_converged[1 - k].load(); }
 
   void converged(int k) { m_converged[k].store(m_work[k].load()); }
+
+  // Solve k has returned (converged or not): the other has both cores to itself.
+  void ended(int k) { m_ended[k].store(true); }
+  bool has_ended(int k) const { return m_ended[k].load(); }
   void cancel() { m_cancelled.store(true); }
 
   // The options of solve k: the limits of both, and a progress callback that ends solve k
@@ -73,6 +77,7 @@ private:
   std::atomic<double> m_work[2] = {{0.}, {0.}};
   std::atomic<double> m_converged[2] = {{std::numeric_limits<double>::infinity()},
                                         {std::numeric_limits<double>::infinity()}};
+  std::atomic<bool> m_ended[2] = {{false}, {false}};
   std::atomic<bool> m_cancelled{false};
   std::mutex m_mutex;
   Solver_progress m_last[2];
