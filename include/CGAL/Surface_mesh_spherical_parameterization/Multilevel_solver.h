@@ -180,6 +180,7 @@ private:
     Multilevel_solver first(*this), second(*this);
     second.m_growth = m_second_growth;
     second.m_linear_solver = Linear_solver();  // copies of a traits object may share its factorization
+    if(!internal::is_parallel<ConcurrencyTag>()) internal::make_sequential(second.m_linear_solver);
     One_thread one_thread[2] = {One_thread(first.m_linear_solver), One_thread(second.m_linear_solver)};
     for(int k = 0; k < 2; ++k)
     {
