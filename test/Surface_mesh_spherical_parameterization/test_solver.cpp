@@ -5,6 +5,7 @@
 #include "test_support.h"
 
 #include <CGAL/surface_mesh_spherical_parameterization.h>
+#include <CGAL/subdivision_method_3.h>
 #include <CGAL/Eigen_solver_traits.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
@@ -727,6 +728,24 @@ int main()
       SMSP::parameterize(m, sequential, SMSP::nonlinear_solver(SMSP::Relaxation_Newton_solver<CGAL::Default, CGAL::Sequential_tag>()));
     SMSP_CHECK(rr.is_valid() && rr.solver.factorizations >= rr.solver.newton_iterations,
                "spot, Relaxation_Newton_solver on one thread: " << rr.message);
+  }
+  // The same with spot subdivided once (11,714 vertices): its input level has enough blocks for
+  // Block_LDLT to factor on two threads once one of the racing hierarchies has returned.
+  {
+    Mesh m;
+    SMSP::IO::read_triangle_mesh("data/spot.off", m);
+    CGAL::Subdivision_method_3::Loop_subdivision(m, CGAL::parameters::number_of_iterations(1));
+    auto parallel = m.add_property_map<Mesh::Vertex_index, Point_3>("v:parallel").first;
+    auto sequential = m.add_property_map<Mesh::Vertex_index, Point_3>("v:sequential").first;
+    const SMSP::Parameterization_result rp =
+      SMSP::parameterize(m, parallel, SMSP::nonlinear_solver(SMSP::Multilevel_solver<CGAL::Default, CGAL::Parallel_tag>()));
+    const SMSP::Parameterization_result rs =
+      SMSP::parameterize(m, sequential, SMSP::nonlinear_solver(SMSP::Multilevel_solver<CGAL::Default, CGAL::Sequential_tag>()));
+    std::size_t different = 0;
+    for(auto v : vertices(m)) different += parallel[v] != sequential[v];
+    SMSP_CHECK(num_vertices(m) >= 10000 && rp.is_valid() && rs.is_valid() && different == 0,
+               "spot subdivided (" << num_vertices(m) << " vertices): the same certified map with Parallel_tag and Sequential_tag ("
+                                   << different << " vertices differ)");
   }
 
   const std::string shared = shared_meshes();
