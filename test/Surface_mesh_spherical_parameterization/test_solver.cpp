@@ -262,6 +262,22 @@ static void test_refreezing(const std::string& file, SMSP::Weight_type w)
 
 // Triceratops with authalic weights (in "e:w") and the bundled state where the multilevel
 // solver's guarded Newton steps stalled on it (as the positions of `start`).
+// Maps m with Multilevel_solver on two threads and on one; returns the parallel result and sets
+// `different` to the number of vertices whose two positions differ (0 when the map is the same to
+// the bit), `rs` to the sequential result.
+static SMSP::Parameterization_result parallel_and_sequential(Mesh& m, SMSP::Parameterization_result& rs,
+                                                            std::size_t& different)
+{
+  auto parallel = m.add_property_map<Mesh::Vertex_index, Point_3>("v:parallel").first;
+  auto sequential = m.add_property_map<Mesh::Vertex_index, Point_3>("v:sequential").first;
+  const SMSP::Parameterization_result rp =
+    SMSP::parameterize(m, parallel, SMSP::nonlinear_solver(SMSP::Multilevel_solver<CGAL::Default, CGAL::Parallel_tag>()));
+  rs = SMSP::parameterize(m, sequential, SMSP::nonlinear_solver(SMSP::Multilevel_solver<CGAL::Default, CGAL::Sequential_tag>()));
+  different = 0;
+  for(auto v : vertices(m)) different += parallel[v] != sequential[v];
+  return rp;
+}
+
 static void read_stalled_triceratops(Mesh& m, Mesh& start)
 {
   SMSP_CHECK(SMSP::IO::read_triangle_mesh("data/triceratops.off", m).is_valid(), "triceratops: read");
@@ -702,15 +718,10 @@ int main()
   {
     Mesh m;
     SMSP::IO::read_triangle_mesh("data/spot.off", m);
-    auto parallel = m.add_property_map<Mesh::Vertex_index, Point_3>("v:parallel").first;
-    auto sequential = m.add_property_map<Mesh::Vertex_index, Point_3>("v:sequential").first;
-    const SMSP::Parameterization_result rp =
-      SMSP::parameterize(m, parallel, SMSP::nonlinear_solver(SMSP::Multilevel_solver<CGAL::Default, CGAL::Parallel_tag>()));
-    const SMSP::Parameterization_result rs =
-      SMSP::parameterize(m, sequential, SMSP::nonlinear_solver(SMSP::Multilevel_solver<CGAL::Default, CGAL::Sequential_tag>()));
-    bool same = true;
-    for(auto v : vertices(m)) same = same && parallel[v] == sequential[v];
-    SMSP_CHECK(rp.is_valid() && rs.is_valid() && same, "spot: the same certified map with Parallel_tag and Sequential_tag");
+    SMSP::Parameterization_result rs;
+    std::size_t different = 0;
+    const SMSP::Parameterization_result rp = parallel_and_sequential(m, rs, different);
+    SMSP_CHECK(rp.is_valid() && rs.is_valid() && different == 0, "spot: the same certified map with Parallel_tag and Sequential_tag");
     std::size_t factorizations = 0, back_solves = 0, newton = 0, steps = 0;
     for(const SMSP::Level_report& l : rp.solver.levels)
     {
@@ -724,6 +735,7 @@ int main()
                  && back_solves >= newton && steps > 0,
                "spot profile: " << factorizations << " factorizations, " << back_solves << " back-solves, " << newton
                                 << " Newton steps, " << steps << " step residuals");
+    auto sequential = m.add_property_map<Mesh::Vertex_index, Point_3>("v:sequential").first;
     const SMSP::Parameterization_result rr =
       SMSP::parameterize(m, sequential, SMSP::nonlinear_solver(SMSP::Relaxation_Newton_solver<CGAL::Default, CGAL::Sequential_tag>()));
     SMSP_CHECK(rr.is_valid() && rr.solver.factorizations >= rr.solver.newton_iterations,
@@ -735,14 +747,9 @@ int main()
     Mesh m;
     SMSP::IO::read_triangle_mesh("data/spot.off", m);
     CGAL::Subdivision_method_3::Loop_subdivision(m, CGAL::parameters::number_of_iterations(1));
-    auto parallel = m.add_property_map<Mesh::Vertex_index, Point_3>("v:parallel").first;
-    auto sequential = m.add_property_map<Mesh::Vertex_index, Point_3>("v:sequential").first;
-    const SMSP::Parameterization_result rp =
-      SMSP::parameterize(m, parallel, SMSP::nonlinear_solver(SMSP::Multilevel_solver<CGAL::Default, CGAL::Parallel_tag>()));
-    const SMSP::Parameterization_result rs =
-      SMSP::parameterize(m, sequential, SMSP::nonlinear_solver(SMSP::Multilevel_solver<CGAL::Default, CGAL::Sequential_tag>()));
+    SMSP::Parameterization_result rs;
     std::size_t different = 0;
-    for(auto v : vertices(m)) different += parallel[v] != sequential[v];
+    const SMSP::Parameterization_result rp = parallel_and_sequential(m, rs, different);
     SMSP_CHECK(num_vertices(m) >= 10000 && rp.is_valid() && rs.is_valid() && different == 0,
                "spot subdivided (" << num_vertices(m) << " vertices): the same certified map with Parallel_tag and Sequential_tag ("
                                    << different << " vertices differ)");
