@@ -171,6 +171,7 @@ struct Settings
   SMSP::Method method = SMSP::Method::NULLSPACE;
   double max_seconds = std::numeric_limits<double>::infinity();
   double optimize_seconds = std::numeric_limits<double>::infinity();
+  double conformal_weight = SMSP::Area_preserving_optimizer<>().conformal_weight();
   bool quiet = false, triangulate = false;
   std::string progress_label;  // which mesh of a batch, for the progress line
 };
@@ -244,7 +245,9 @@ SMSP::Parameterization_result solve(const Settings& settings, Mesh& mesh,
     if(settings.method != SMSP::Method::NULLSPACE || settings.optimize_name == "none") return SMSP::parameterize(mesh, spm, np);
     if(settings.optimize_name == "isometric")
       return SMSP::parameterize(mesh, spm, SMSP::distortion_optimizer(SMSP::Isometric_optimizer<>(optimizer_options), np));
-    return SMSP::parameterize(mesh, spm, SMSP::distortion_optimizer(SMSP::Area_preserving_optimizer<>(optimizer_options), np));
+    SMSP::Area_preserving_optimizer<> area(optimizer_options);
+    area.conformal_weight() = settings.conformal_weight;
+    return SMSP::parameterize(mesh, spm, SMSP::distortion_optimizer(area, np));
   };
   return settings.solver_name == "multilevel" ? with(SMSP::Multilevel_solver<>()) : with(SMSP::Relaxation_Newton_solver<>());
 }
@@ -260,10 +263,14 @@ void print_result(const Settings& settings, const std::string& input, const Mesh
             << r.solver.residual << ", min alpha " << r.solver.min_alpha << std::endl;
   const SMSP::Optimization_report& o = r.optimization;
   if(optimized)
-    std::cout << "optimizer (" << settings.optimize_name << "): " << get_error_message(o.status) << ", "
+  {
+    std::cout << "optimizer (" << settings.optimize_name;
+    if(settings.optimize_name == "area") std::cout << ", conformal weight " << settings.conformal_weight;
+    std::cout << "): " << get_error_message(o.status) << ", "
               << (o.kept_start ? "from the solver's map" : "built coarse to fine") << ", " << o.levels << " levels, "
               << o.level_iterations << " + " << o.iterations << " Newton steps, energy " << o.start_energy << " -> "
               << o.energy << (o.cancelled ? " (stopped by the time limit)" : "") << ", " << o.seconds << " s" << std::endl;
+  }
   print_certificate(r.certificate);
   print_distortion("distortion before optimizing", o.start_distortion, optimized && o.start_energy < HUGE_VAL);
   print_distortion("distortion", distortion, true);
@@ -312,6 +319,7 @@ json map_mesh(const Settings& settings, const std::string& input, const std::str
   const auto start = std::chrono::steady_clock::now();
   json report = {{"input", input}, {"output", output}, {"weights", settings.weights_name},
                  {"method", settings.method_name}, {"solver", settings.solver_name}, {"optimize", settings.optimize_name}};
+  if(settings.optimize_name == "area") report["conformal_weight"] = settings.conformal_weight;
   Mesh mesh;
   const SMSP::Validation_report v = read_input(settings, input, mesh);
   const double read_seconds = seconds_since(start);
@@ -425,6 +433,8 @@ std::string check_names(Settings& s)
     return "unknown weights '" + s.weights_name + "' (tutte, cotangent, inverse-length, authalic)";
   if(s.optimize_name != "area" && s.optimize_name != "isometric" && s.optimize_name != "none")
     return "unknown optimization '" + s.optimize_name + "' (area, isometric, none)";
+  if(!(s.conformal_weight >= 0) || !std::isfinite(s.conformal_weight))
+    return "the conformal weight must be finite and at least 0";
   if(s.solver_name != "multilevel" && s.solver_name != "relaxation-newton")
     return "unknown solver '" + s.solver_name + "' (multilevel, relaxation-newton)";
   if(s.method_name == "nullspace") s.method = SMSP::Method::NULLSPACE;
@@ -491,6 +501,8 @@ int run(int argc, char** argv)
      "after the solve, lower the distortion, keeping the map certified: area (area preserving) | "
      "isometric (symmetric Dirichlet: angles and areas) | none (the nullspace map)")
     ("optimize-seconds", po::value<double>(&settings.optimize_seconds), "time limit for the optimization")
+    ("conformal-weight", po::value<double>(&settings.conformal_weight)->default_value(settings.conformal_weight),
+     "with --optimize area: the weight of the conformal term; larger keeps angles better and areas less well")
     ("max-seconds", po::value<double>(&settings.max_seconds), "time limit for the solver")
     ("max-memory", po::value<double>(&memory_limit_mb)->default_value(default_memory_limit_mb(), "3/4 of the RAM"),
      "memory limit in MB (0: none): a mesh whose estimate exceeds it is refused before it is read, and an "
@@ -506,6 +518,8 @@ int run(int argc, char** argv)
   if(verify_mode) return batch ? fail("--verify takes MESH and SPHERE, not --output-dir") : verify(files[0], files[1], report_file);
   const std::string wrong = check_names(settings);
   if(!wrong.empty()) return fail(wrong);
+  if(!vm["conformal-weight"].defaulted() && settings.optimize_name != "area")
+    return fail("--conformal-weight applies to --optimize area only");
   if(!list_file.empty() && !read_list(list_file, files)) return fail("cannot read the list " + list_file);
 
   std::signal(SIGINT, on_interrupt);

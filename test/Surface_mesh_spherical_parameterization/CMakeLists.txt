@@ -69,6 +69,9 @@ add_test(NAME tool_report_names_method COMMAND ${CMAKE_COMMAND} -E cat ${out}/dr
 set_tests_properties(tool_report_names_method PROPERTIES DEPENDS tool_dragknob_stereographic
                      PASS_REGULAR_EXPRESSION "\"method\": \"stereographic\"")
 tool_test(not_converged_diagnosis 1 "diagnosis: largest residual [0-9.e+-]+ at vertex [0-9]+; [0-9]+ vertices within a tenth.*NOT CERTIFIED" "--solver;multilevel;--optimize;none;--max-seconds;0;${data}/spot.off;${out}/spot_unsolved.off")
+tool_test(dragknob_conformal_weight 0 "optimizer \\(area, conformal weight 1\\).*certificate: bijective" "--conformal-weight;1;${data}/dragknob.off;${out}/dragknob_conformal.off")
+tool_test(bad_conformal_weight 1 "the conformal weight must be finite and at least 0" "--conformal-weight=-1;${data}/dragknob.off;${out}/x.off")
+tool_test(conformal_weight_without_area 1 "--conformal-weight applies to --optimize area only" "--optimize;isometric;--conformal-weight;1;${data}/dragknob.off;${out}/x.off")
 tool_test(bad_method 1 "unknown method 'foo'" "--method;foo;${data}/dragknob.off;${out}/x.off")
 tool_test(bad_weights 1 "unknown weights" "--weights;foo;${data}/dragknob.off;${out}/x.off")
 tool_test(missing_file 1 "cannot open the file" "${data}/does_not_exist.off;${out}/x.off")

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -283,6 +284,45 @@ int main()
                "time limit: the certified start kept, " << SMSP::get_error_message(r.status));
     r = SMSP::Area_preserving_optimizer<>(limits).build(m, get(CGAL::vertex_index, m), m.points(), spm);
     SMSP_CHECK(r.status == SMSP::ERROR_NOT_CONVERGED && r.cancelled, "time limit: no build");
+  }
+
+  // A larger conformal weight keeps angles better and areas less well; a negative one is
+  // refused, the map untouched.
+  {
+    Mesh m = read("data/spot.off");
+    auto spm = m.add_property_map<V, Point_3>("v:s").first;
+    SMSP_CHECK(nullspace_map(m, spm), "spot: nullspace map");
+    const double weights[2] = {SMSP::Area_preserving_optimizer<>().conformal_weight(), 3.};
+    SMSP::Distortion_measures d[2];
+    for(int k = 0; k < 2; ++k)
+    {
+      auto y = m.add_property_map<V, Point_3>(k == 0 ? "v:default" : "v:conformal").first;
+      for(V v : vertices(m)) y[v] = spm[v];
+      SMSP::Area_preserving_optimizer<> area;
+      area.conformal_weight() = weights[k];
+      const SMSP::Optimization_report r = area.optimize(m, get(CGAL::vertex_index, m), m.points(), y);
+      SMSP_CHECK(r.is_valid() && SMSP::certify_spherical_embedding(m, y).is_bijective,
+                 "conformal weight " << weights[k] << ": " << SMSP::get_error_message(r.status));
+      d[k] = r.distortion;
+      std::cout << "spot, conformal weight " << weights[k] << ": ln-area mean " << d[k].log_area.mean
+                << ", quasi-conformal mean " << d[k].quasi_conformal.mean << std::endl;
+    }
+    SMSP_CHECK(d[1].quasi_conformal.mean < d[0].quasi_conformal.mean && d[1].log_area.mean > d[0].log_area.mean,
+               "conformal weight 3: angles kept better, areas less well");
+    for(double weight : {-1., std::numeric_limits<double>::infinity()})
+    {
+      SMSP::Area_preserving_optimizer<> wrong;
+      wrong.conformal_weight() = weight;
+      std::vector<Point_3> start;
+      for(V v : vertices(m)) start.push_back(spm[v]);
+      const SMSP::Optimization_report r = wrong.optimize(m, get(CGAL::vertex_index, m), m.points(), spm);
+      const SMSP::Optimization_report b = wrong.build(m, get(CGAL::vertex_index, m), m.points(), spm);
+      bool untouched = true;
+      std::size_t k = 0;
+      for(V v : vertices(m)) untouched = untouched && spm[v] == start[k++];
+      SMSP_CHECK(r.status == SMSP::ERROR_INVALID_PARAMETER && b.status == SMSP::ERROR_INVALID_PARAMETER && untouched,
+                 "conformal weight " << weight << " refused, map untouched");
+    }
   }
 
   // On one thread or two, the same map to the bit: on two, spot's 5,856 faces and the larger

@@ -75,8 +75,11 @@ public:
     : Base(options, linear_solver)
   {}
 
-  /// the weight c of the conformal term (default 0.03: a larger weight keeps long protrusions
-  /// from stretching along the sphere as far as their areas need).
+  /// the weight c of the conformal term, on the input mesh and on the levels of the build
+  /// (default 0.03). A larger weight keeps angles better and areas less well: it trades the
+  /// ln-area measure for the quasi-conformal ratio (see the manual for the numbers). It must
+  /// be finite and at least 0; otherwise `optimize()` and `build()` return
+  /// `ERROR_INVALID_PARAMETER` and leave the map untouched.
   double& conformal_weight() { return this->m_energy.conformal; }
 };
 

@@ -21,11 +21,24 @@
 #include <boost/property_map/property_map.hpp>
 
 #include <chrono>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
 namespace Surface_mesh_spherical_parameterization {
 namespace internal {
+
+// The energy of the levels of a build (see optimize_coarse_to_fine()): an area-preserving
+// optimizer's own, with its conformal weight; the default area energy for the isometric one.
+inline const Area_terms& level_energy(const Area_terms& energy) { return energy; }
+inline Area_terms level_energy(const Symmetric_dirichlet_terms&) { return Area_terms(); }
+
+// A negative conformal weight makes the area energy unbounded below (slivers of any shear).
+inline bool is_valid_energy(const Area_terms& energy)
+{
+  return energy.conformal >= 0 && energy.conformal < std::numeric_limits<double>::infinity();
+}
+inline bool is_valid_energy(const Symmetric_dirichlet_terms&) { return true; }
 
 // What `optimize()` of the optimizer models does, for the face energy `energy`:
 // with `use_start`, the map in `spm` must be certified (else ERROR_NOT_BIJECTIVE, untouched);
@@ -47,6 +60,7 @@ Optimization_report optimize_spherical_map(const TriangleMesh& tm, VertexIndexMa
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     return report;
   };
+  if(!is_valid_energy(energy)) return finish(ERROR_INVALID_PARAMETER);
   const std::size_t n = num_vertices(tm);
   if(use_start)
   {
@@ -80,7 +94,7 @@ Optimization_report optimize_spherical_map(const TriangleMesh& tm, VertexIndexMa
 
   Coarse_to_fine_counts counts;
   const bool built = optimize_coarse_to_fine(
-    counterclockwise_rings(tm, vim, boost::static_property_map<double>(1.)), mesh, energy, Area_terms(), options.growth,
+    counterclockwise_rings(tm, vim, boost::static_property_map<double>(1.)), mesh, energy, level_energy(energy), options.growth,
     options.max_level_iterations, options.max_iterations, 0.1 * options.level_tolerance, options.level_tolerance,
     solver, parallel, x, counts, stop);
   report.iterations = counts.iterations;
