@@ -323,6 +323,13 @@ int main()
       SMSP_CHECK(r.status == SMSP::ERROR_INVALID_PARAMETER && b.status == SMSP::ERROR_INVALID_PARAMETER && untouched,
                  "conformal weight " << weight << " refused, map untouched");
     }
+    // In the pipeline: the solver's certified map, and the message says why it is not optimized.
+    SMSP::Area_preserving_optimizer<> wrong;
+    wrong.conformal_weight() = -1;
+    const SMSP::Parameterization_result p = SMSP::parameterize(m, spm, SMSP::distortion_optimizer(wrong));
+    SMSP_CHECK(p.is_valid() && p.optimization.status == SMSP::ERROR_INVALID_PARAMETER
+                 && p.message.find("; not optimized: ") != std::string::npos,
+               "parameterize with a negative conformal weight: " << p.message);
   }
 
   // On one thread or two, the same map to the bit: on two, spot's 5,856 faces and the larger

@@ -158,7 +158,9 @@ struct Parameterization_result
 ///     \cgalParamDescription{lowers the distortion after the solve: `optimize()` from the solver's
 ///       map if it is certified, otherwise `build()` (the nullspace map of a long protrusion cannot be
 ///       represented in double precision); the status is then `OK` if the optimizer's map is certified
-///       bijective, whether or not the solver converged, and `certificate` is that of the optimized map}
+///       bijective, whether or not the solver converged, and `certificate` is that of the optimized map;
+///       if the optimizer fails (`optimization.status`), the result is the solver's, and the message
+///       ends with why it was not optimized}
 ///     \cgalParamType{a model of `SphericalMapOptimizer`, e.g. `Area_preserving_optimizer<>`}
 ///     \cgalParamDefault{none}
 ///   \cgalParamNEnd
@@ -241,6 +243,7 @@ Parameterization_result parameterize(TriangleMesh& tm, VertexSphereMap spm,
   r.certificate = certify_spherical_embedding(tm, spm);
   r.timings.certify = since(t);
 
+  std::string not_optimized;  // why the result is not the optimizer's, if one was given
   if constexpr(!is_default_parameter<NamedParameters, smsp_np::distortion_optimizer_t>::value)
   {
     t = Clock::now();
@@ -254,9 +257,12 @@ Parameterization_result parameterize(TriangleMesh& tm, VertexSphereMap spm,
                                 + internal::format_double(r.optimization.energy) + ", certificate: " + r.certificate.verdict();
       if(r.certificate.is_bijective) return finish(OK, "certified bijective; optimized, " + state);
     }
+    not_optimized = r.optimization.is_valid() ? std::string("; the optimized map is not certified")
+                                              : std::string("; not optimized: ") + get_error_message(r.optimization.status);
   }
 
-  const std::string state = "residual " + internal::format_double(r.solver.residual) + ", certificate: " + r.certificate.verdict();
+  const std::string state = "residual " + internal::format_double(r.solver.residual) + ", certificate: "
+                            + r.certificate.verdict() + not_optimized;
   if(r.solver.status != OK)
     return finish(r.solver.status, std::string(get_error_message(r.solver.status))
                                    + (r.solver.cancelled ? " (stopped by the time limit or the callback)" : "")
