@@ -426,7 +426,7 @@ bool read_list(const std::string& file, std::vector<std::string>& names)
   return true;
 }
 
-// Names to the enumerators; the reason of a wrong name, or empty.
+// Names to the enumerators; the reason of a wrong name or value, or empty.
 std::string check_names(Settings& s)
 {
   if(!weight_type_from_name(s.weights_name, s.weights))

@@ -133,6 +133,15 @@ static bool nullspace_map(Mesh& m, Map spm)
   return SMSP::parameterize(m, spm).is_valid();
 }
 
+// The points of `map` in vertex order, to tell whether a map was left untouched.
+template <typename Map>
+static std::vector<Point_3> map_points(const Mesh& m, Map map)
+{
+  std::vector<Point_3> points;
+  for(V v : vertices(m)) points.push_back(get(map, v));
+  return points;
+}
+
 template <typename Optimizer>
 static void check_lowers(const char* file, Optimizer optimizer, const char* name)
 {
@@ -267,19 +276,15 @@ int main()
     auto spm = m.add_property_map<V, Point_3>("v:s").first;
     for(V v : vertices(m)) spm[v] = m.point(v);  // the mesh itself: not a sphere map
     SMSP::Optimization_report r = SMSP::Area_preserving_optimizer<>().optimize(m, get(CGAL::vertex_index, m), m.points(), spm);
-    bool untouched = true;
-    for(V v : vertices(m)) untouched = untouched && spm[v] == m.point(v);
-    SMSP_CHECK(r.status == SMSP::ERROR_NOT_BIJECTIVE && untouched, "folded start refused, map untouched");
+    SMSP_CHECK(r.status == SMSP::ERROR_NOT_BIJECTIVE && map_points(m, spm) == map_points(m, m.points()),
+               "folded start refused, map untouched");
 
     SMSP_CHECK(nullspace_map(m, spm), "spot: nullspace map");
-    std::vector<Point_3> start;
-    for(V v : vertices(m)) start.push_back(spm[v]);
+    const std::vector<Point_3> start = map_points(m, spm);
     SMSP::Optimizer_options limits;
     limits.max_seconds = 0;
     r = SMSP::Area_preserving_optimizer<>(limits).optimize(m, get(CGAL::vertex_index, m), m.points(), spm);
-    std::size_t k = 0;
-    for(V v : vertices(m)) untouched = untouched && spm[v] == start[k++];
-    SMSP_CHECK(r.is_valid() && r.cancelled && r.kept_start && untouched
+    SMSP_CHECK(r.is_valid() && r.cancelled && r.kept_start && map_points(m, spm) == start
                  && SMSP::certify_spherical_embedding(m, spm).is_bijective,
                "time limit: the certified start kept, " << SMSP::get_error_message(r.status));
     r = SMSP::Area_preserving_optimizer<>(limits).build(m, get(CGAL::vertex_index, m), m.points(), spm);
@@ -313,14 +318,11 @@ int main()
     {
       SMSP::Area_preserving_optimizer<> wrong;
       wrong.conformal_weight() = weight;
-      std::vector<Point_3> start;
-      for(V v : vertices(m)) start.push_back(spm[v]);
+      const std::vector<Point_3> start = map_points(m, spm);
       const SMSP::Optimization_report r = wrong.optimize(m, get(CGAL::vertex_index, m), m.points(), spm);
       const SMSP::Optimization_report b = wrong.build(m, get(CGAL::vertex_index, m), m.points(), spm);
-      bool untouched = true;
-      std::size_t k = 0;
-      for(V v : vertices(m)) untouched = untouched && spm[v] == start[k++];
-      SMSP_CHECK(r.status == SMSP::ERROR_INVALID_PARAMETER && b.status == SMSP::ERROR_INVALID_PARAMETER && untouched,
+      SMSP_CHECK(r.status == SMSP::ERROR_INVALID_PARAMETER && b.status == SMSP::ERROR_INVALID_PARAMETER
+                   && map_points(m, spm) == start,
                  "conformal weight " << weight << " refused, map untouched");
     }
     // In the pipeline: the solver's certified map, and the message says why it is not optimized.
