@@ -78,7 +78,7 @@ void applications_row(std::ostream& out, const std::string& name, const Mesh& me
   const double harmonics_seconds = since(start);
   Mesh copy = mesh;
   auto uv = copy.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
-  auto copied_sphere = copy.property_map<Mesh::Vertex_index, K::Point_3>("v:smsp_sphere").first;
+  auto copied_sphere = copy.add_property_map<Mesh::Vertex_index, K::Point_3>("v:smsp_sphere").first;
   const SMSP::Uv_report cube = SMSP::sphere_uv(copy, copied_sphere, SMSP::Uv_layout::CUBE, uv);
   const SMSP::Uv_report equirectangular = SMSP::sphere_uv(copy, copied_sphere, SMSP::Uv_layout::EQUIRECTANGULAR, uv);
   auto inverted = [](const SMSP::Uv_report& r) { return r.status == SMSP::OK ? std::to_string(r.inverted_faces) : r.message; };

@@ -1,9 +1,12 @@
-// The distortion optimizers against the nullspace map they start from, as a Markdown table:
-// for each mesh, the nullspace map (Tutte weights, the default solver) and its time, then for
-// each optimizer the time of the optimize stage and its multiple of the solve, the ln-area and
-// quasi-conformal distortion before and after, the certificate, and the peak memory so far.
+// The default pipeline (parameterize() with a distortion optimizer) against the floor and the
+// nullspace map, as a Markdown table: for each mesh, the floor (reading the file and one linear
+// conformal step, see linear_conformal_step.h), `--optimize none` (the nullspace map, Tutte
+// weights, the default solver: its time and distortion), then for each optimizer the whole
+// pipeline's time (read included) and its multiples of the floor and of `none`, which map it
+// returned, its Newton steps, the distortion, the certificate, and the peak memory so far.
 //
-//   benchmark_optimize [--modes area,isometric] [--max-seconds S] [--input-steps N] [--shared DIR] [MESH ...]
+//   benchmark_optimize [--modes area,isometric] [--max-seconds S] [--input-steps N] [--level-steps N]
+//                      [--growth G] [--profile] [--shared DIR] [MESH ...]
 //
 // Without meshes: every .off of DIR (default ../shared/meshes, run from the repository root);
 // if DIR is absent, the bundled meshes. Run one at a time, Release build.
@@ -12,6 +15,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/surface_mesh_spherical_parameterization.h>
 #include "../../examples/Surface_mesh_spherical_parameterization/program_support.h"
+#include "linear_conformal_step.h"
 
 #include <boost/program_options.hpp>
 
@@ -45,46 +49,92 @@ std::string measures(const SMSP::Distortion_measures& d)
   return fixed(d.log_area.mean, 3) + " | " + fixed(d.log_area.max, 2) + " | " + fixed(d.quasi_conformal.mean, 2);
 }
 
-void run(const std::string& file, const std::vector<std::string>& modes, double max_seconds, std::size_t input_steps)
+const char* map_name(SMSP::Returned_map m)
+{
+  switch(m)
+  {
+    case SMSP::Returned_map::OPTIMIZER_BUILD: return "build";
+    case SMSP::Returned_map::OPTIMIZED_NULLSPACE: return "optimized nullspace";
+    case SMSP::Returned_map::NULLSPACE: return "nullspace";
+    default: return "none";
+  }
+}
+
+template <typename Optimizer>
+SMSP::Parameterization_result pipeline(Mesh& mesh, Mesh::Property_map<Mesh::Vertex_index, K::Point_3> spm,
+                                       const Optimizer& optimizer, double max_seconds)
+{
+  return SMSP::parameterize(mesh, spm, SMSP::distortion_optimizer(optimizer, CGAL::parameters::maximum_running_time(max_seconds)));
+}
+
+// The schedule of the build, from the command line (0: the optimizers' defaults).
+struct Schedule
+{
+  std::size_t input_steps = 0, level_steps = 0;
+  double growth = 0;
+  bool profile = false;  // print each level of the build
+};
+
+// The per-level profile of a build: one row per level optimized by Newton, and the levels between.
+void print_profile(const std::string& name, const std::string& mode, const SMSP::Optimization_report& o)
+{
+  std::cout << "\nProfile of " << name << ", " << mode << ":\n\n| vertices | Newton steps | energy | seconds |\n|---:|---:|---:|---:|\n";
+  double between = 0;  // the seconds of the levels that are not optimized by Newton, since the last one
+  for(const SMSP::Optimization_level_report& l : o.level_reports)
+  {
+    between += l.seconds;
+    if(l.iterations == 0 && &l != &o.level_reports.back()) continue;
+    std::cout << "| " << l.vertices << " | " << l.iterations << " | " << fixed(l.energy, 4) << " | " << fixed(between, 3)
+              << " |\n";
+    between = 0;
+  }
+  std::cout << std::endl;
+}
+
+void run(const std::string& file, const std::vector<std::string>& modes, double max_seconds, const Schedule& schedule)
 {
   typedef std::chrono::steady_clock Clock;
+  auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
   Mesh mesh;
+  auto t = Clock::now();
   const SMSP::Validation_report v = SMSP::IO::read_triangle_mesh(file, mesh);
+  const double read_seconds = since(t);
   const std::string name = std::filesystem::path(file).filename().string();
   if(!v.is_valid())
   {
     std::cout << "| " << name << " | " << v.message << " |" << std::endl;
     return;
   }
+  const double floor = read_seconds + linear_conformal_step_seconds(mesh);
   auto spm = mesh.add_property_map<Mesh::Vertex_index, K::Point_3>("v:smsp_sphere").first;
+  t = Clock::now();
   const SMSP::Parameterization_result nullspace =
     SMSP::parameterize(mesh, spm, CGAL::parameters::maximum_running_time(max_seconds));
-  const std::vector<K::Point_3> start(spm.begin(), spm.end());
+  const double none_seconds = since(t);
   const SMSP::Distortion_measures before = SMSP::measure_distortion(mesh, spm);
   for(const std::string& mode : modes)
   {
-    std::copy(start.begin(), start.end(), spm.begin());
     SMSP::Optimizer_options options;
-    options.max_seconds = max_seconds;
-    if(input_steps > 0) options.max_iterations = input_steps;
-    const auto t = Clock::now();
-    const SMSP::Optimization_report o =
-      mode == "isometric"
-        ? (nullspace.certificate.is_bijective
-             ? SMSP::Isometric_optimizer<>(options).optimize(mesh, get(CGAL::vertex_index, mesh), mesh.points(), spm)
-             : SMSP::Isometric_optimizer<>(options).build(mesh, get(CGAL::vertex_index, mesh), mesh.points(), spm))
-        : (nullspace.certificate.is_bijective
-             ? SMSP::Area_preserving_optimizer<>(options).optimize(mesh, get(CGAL::vertex_index, mesh), mesh.points(), spm)
-             : SMSP::Area_preserving_optimizer<>(options).build(mesh, get(CGAL::vertex_index, mesh), mesh.points(), spm));
-    const double seconds = std::chrono::duration<double>(Clock::now() - t).count();
-    const bool certified = o.is_valid() && SMSP::certify_spherical_embedding(mesh, spm).is_bijective;
-    std::cout << "| " << name << " | " << num_vertices(mesh) << " | " << fixed(nullspace.timings.solve, 2) << " | "
-              << (nullspace.is_valid() ? "certified" : "not certified") << " | " << measures(before) << " | " << mode
-              << " | " << fixed(seconds, 2) << " | " << fixed(seconds / nullspace.timings.solve, 2) << " | "
-              << o.level_iterations << " + " << o.iterations << (o.cancelled ? " (limit)" : "") << " | "
-              << (certified ? measures(o.distortion) : std::string(SMSP::get_error_message(o.status)) + " | | ")
-              << " | " << fixed(o.distortion.quasi_conformal.max, 1) << " | " << (certified ? "certified" : "no")
-              << " | " << fixed(peak_megabytes(), 0) << " |" << std::endl;
+    if(schedule.input_steps > 0) options.max_iterations = schedule.input_steps;
+    if(schedule.level_steps > 0) options.max_level_iterations = schedule.level_steps;
+    if(schedule.growth > 0) options.growth = schedule.growth;
+    t = Clock::now();
+    const SMSP::Parameterization_result r = mode == "isometric"
+                                              ? pipeline(mesh, spm, SMSP::Isometric_optimizer<>(options), max_seconds)
+                                              : pipeline(mesh, spm, SMSP::Area_preserving_optimizer<>(options), max_seconds);
+    const double seconds = read_seconds + since(t);
+    const SMSP::Optimization_report& o = r.optimization;
+    const bool optimized = r.is_valid() && r.returned_map != SMSP::Returned_map::NULLSPACE;
+    std::cout << "| " << name << " | " << num_vertices(mesh) << " | " << fixed(floor, 3) << " | "
+              << fixed(read_seconds + none_seconds, 2) << " | " << (nullspace.is_valid() ? "certified" : "not certified")
+              << " | " << measures(before) << " | " << mode << " | " << fixed(seconds, 2) << " | "
+              << fixed(seconds / floor, 1) << " | " << fixed(seconds / (read_seconds + none_seconds), 2) << " | "
+              << map_name(r.returned_map) << " | " << o.level_iterations << " + " << o.iterations
+              << (o.cancelled ? " (limit)" : "") << " | "
+              << (optimized ? measures(o.distortion) : std::string(SMSP::get_error_message(o.status)) + " | | ")
+              << " | " << fixed(o.distortion.quasi_conformal.max, 1) << " | "
+              << (r.is_valid() ? "certified" : "no") << " | " << fixed(peak_megabytes(), 0) << " |" << std::endl;
+    if(schedule.profile) print_profile(name, mode, o);
   }
 }
 
@@ -95,14 +145,19 @@ int main(int argc, char** argv)
   keep_freed_memory();
   std::string modes_list = "area,isometric", shared = "../shared/meshes";
   double max_seconds = 300;
-  std::size_t input_steps = 0;
+  Schedule schedule;
   std::vector<std::string> files;
   po::options_description options("benchmark_optimize [options] [MESH ...]");
   options.add_options()("help,h", "print this help")(
     "modes", po::value<std::string>(&modes_list), "optimizers to run: area, isometric (default both)")(
-    "max-seconds", po::value<double>(&max_seconds), "time limit of the solve and of each optimization (default 300)")(
-    "input-steps", po::value<std::size_t>(&input_steps),
+    "max-seconds", po::value<double>(&max_seconds), "time limit of each run of parameterize() (default 300)")(
+    "input-steps", po::value<std::size_t>(&schedule.input_steps),
     "most Newton steps on the input mesh (default the optimizers' Optimizer_options::max_iterations)")(
+    "level-steps", po::value<std::size_t>(&schedule.level_steps),
+    "most Newton steps on each level below (default Optimizer_options::max_level_iterations)")(
+    "growth", po::value<double>(&schedule.growth),
+    "growth of the levels optimized by Newton (default Optimizer_options::growth)")(
+    "profile", po::bool_switch(&schedule.profile), "print the build's levels: vertices, steps, energy, seconds")(
     "shared", po::value<std::string>(&shared), "folder of the development meshes (default ../shared/meshes)");
   po::variables_map vm;
   std::string error;
@@ -133,10 +188,11 @@ int main(int argc, char** argv)
       return std::filesystem::file_size(a) < std::filesystem::file_size(b);
     });
   }
-  std::cout << "| mesh | V | nullspace s | nullspace | start ln-area mean | start ln-area max | start QC mean | optimizer | "
-               "optimize s | x solve | Newton steps (levels + input) | ln-area mean | ln-area max | QC mean | QC max | "
-               "verdict | peak MB |\n|---|---:|---:|---|---:|---:|---:|---|---:|---:|---|---:|---:|---:|---:|---|---:|"
+  std::cout << "| mesh | V | floor s | none s | none | nullspace ln-area mean | nullspace ln-area max | nullspace QC mean | "
+               "optimizer | default s | x floor | x none | map | Newton steps (levels + input) | ln-area mean | "
+               "ln-area max | QC mean | QC max | verdict | peak MB |\n"
+               "|---|---:|---:|---:|---|---:|---:|---:|---|---:|---:|---:|---|---|---:|---:|---:|---:|---|---:|"
             << std::endl;
-  for(const std::string& f : files) run(f, modes, max_seconds, input_steps);
+  for(const std::string& f : files) run(f, modes, max_seconds, schedule);
   return 0;
 }

@@ -21,6 +21,7 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/surface_mesh_spherical_parameterization.h>
 #include "../../examples/Surface_mesh_spherical_parameterization/program_support.h"
+#include "linear_conformal_step.h"
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
@@ -100,38 +101,6 @@ SMSP::Parameterization_result with_solver(const std::string& solver, const std::
   return pick(Traits<SMSP::Block_LDLT>());
 }
 
-// What one step of a linear conformal map costs: the cotangent Laplacian of the mesh (the
-// package's positive cotangent weights, shifted by 1e-8 of its mean diagonal so that it is
-// definite) assembled, factored by Eigen's SimplicialLDLT and solved for the three coordinates.
-double laplacian_seconds(Mesh& mesh)
-{
-  const auto start = std::chrono::steady_clock::now();
-  auto wm = mesh.add_property_map<Mesh::Edge_index, double>("e:smsp_laplacian", 0.).first;
-  SMSP::compute_edge_weights(mesh, mesh.points(), wm, SMSP::Weight_type::COTANGENT);
-  const Eigen::Index n = Eigen::Index(num_vertices(mesh));
-  std::vector<Eigen::Triplet<double>> entries;
-  Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(n);
-  for(Mesh::Edge_index e : edges(mesh))
-  {
-    const Eigen::Index a = Eigen::Index(source(halfedge(e, mesh), mesh)), b = Eigen::Index(target(halfedge(e, mesh), mesh));
-    entries.emplace_back(std::max(a, b), std::min(a, b), -wm[e]);
-    diagonal[a] += wm[e];
-    diagonal[b] += wm[e];
-  }
-  const double shift = 1e-8 * diagonal.mean();
-  for(Eigen::Index i = 0; i < n; ++i) entries.emplace_back(i, i, diagonal[i] + shift);
-  Sparse L(n, n);
-  L.setFromTriplets(entries.begin(), entries.end());
-  Eigen::MatrixXd b(n, 3);
-  for(Mesh::Vertex_index v : vertices(mesh))
-    for(int c = 0; c < 3; ++c) b(Eigen::Index(v), c) = mesh.point(v)[c];
-  Eigen::SimplicialLDLT<Sparse, Eigen::Lower> ldlt(L);
-  const Eigen::MatrixXd x = ldlt.solve(b);
-  const double seconds = since(start);
-  mesh.remove_property_map(wm);
-  return ldlt.info() == Eigen::Success && x.allFinite() ? seconds : -1;
-}
-
 // One run, in this process; prints one JSON line.
 int single(const std::string& file, const std::string& weights, const std::string& solver, const std::string& backend,
            std::size_t inverse_iterations, double max_seconds)
@@ -157,7 +126,7 @@ int single(const std::string& file, const std::string& weights, const std::strin
   const SMSP::Distortion_measures d = SMSP::measure_distortion(mesh, spm);
   rusage usage;
   getrusage(RUSAGE_SELF, &usage);
-  const double laplacian = laplacian_seconds(mesh);  // after the peak is read: not part of it
+  const double laplacian = linear_conformal_step_seconds(mesh);  // after the peak is read: not part of it
   std::ostringstream levels;
   for(const SMSP::Level_report& l : r.solver.levels)
     levels << (levels.tellp() > 0 ? " " : "") << l.vertices << ":" << l.inverse_iterations << "/"

@@ -258,9 +258,12 @@ void print_result(const Settings& settings, const std::string& input, const Mesh
   std::cout << input << ": " << num_vertices(mesh) << " vertices, " << num_faces(mesh) << " faces, weights "
             << settings.weights_name << " (" << r.weights.replaced << " raised to the floor), method "
             << settings.method_name << std::endl;
-  std::cout << "solver: " << r.solver.sweeps << " relaxation sweeps, " << r.solver.inverse_iterations
-            << " inverse iterations, " << r.solver.newton_iterations << " Newton steps, residual "
-            << r.solver.residual << ", min alpha " << r.solver.min_alpha << std::endl;
+  if(r.solved || settings.method != SMSP::Method::NULLSPACE)  // a baseline: the residual at its map
+    std::cout << "solver: " << r.solver.sweeps << " relaxation sweeps, " << r.solver.inverse_iterations
+              << " inverse iterations, " << r.solver.newton_iterations << " Newton steps, residual "
+              << r.solver.residual << ", min alpha " << r.solver.min_alpha << std::endl;
+  else
+    std::cout << "solver: not run (the optimizer's build is the map)" << std::endl;
   const SMSP::Optimization_report& o = r.optimization;
   if(optimized)
   {
@@ -268,12 +271,25 @@ void print_result(const Settings& settings, const std::string& input, const Mesh
     if(settings.optimize_name == "area") std::cout << ", conformal weight " << settings.conformal_weight;
     std::cout << "): " << get_error_message(o.status) << ", "
               << (o.kept_start ? "from the solver's map" : "built coarse to fine") << ", " << o.levels << " levels, "
-              << o.level_iterations << " + " << o.iterations << " Newton steps, energy " << o.start_energy << " -> "
-              << o.energy << (o.cancelled ? " (stopped by the time limit)" : "") << ", " << o.seconds << " s" << std::endl;
+              << o.level_iterations << " + " << o.iterations << " Newton steps, energy ";
+    if(o.start_energy < HUGE_VAL) std::cout << o.start_energy << " -> ";
+    std::cout << o.energy << (o.cancelled ? " (stopped by the time limit)" : "") << ", " << o.seconds << " s" << std::endl;
   }
   print_certificate(r.certificate);
   print_distortion("distortion before optimizing", o.start_distortion, optimized && o.start_energy < HUGE_VAL);
   print_distortion("distortion", distortion, true);
+}
+
+const char* returned_map_name(SMSP::Returned_map m)
+{
+  switch(m)
+  {
+    case SMSP::Returned_map::NULLSPACE: return "nullspace";
+    case SMSP::Returned_map::OPTIMIZER_BUILD: return "optimizer_build";
+    case SMSP::Returned_map::OPTIMIZED_NULLSPACE: return "optimized_nullspace";
+    case SMSP::Returned_map::BASELINE: return "baseline";
+    default: return "none";
+  }
 }
 
 json result_json(const Mesh& mesh, const SMSP::Parameterization_result& r, const SMSP::Distortion_measures& distortion,
@@ -287,6 +303,8 @@ json result_json(const Mesh& mesh, const SMSP::Parameterization_result& r, const
   report["faces"] = num_faces(mesh);
   report["weights_replaced"] = r.weights.replaced;
   report["weights_floor"] = r.weights.floor;
+  report["returned_map"] = returned_map_name(r.returned_map);
+  report["solved"] = r.solved;
   report["iterations"] = {{"relaxation_sweeps", r.solver.sweeps}, {"inverse", r.solver.inverse_iterations},
                           {"newton", r.solver.newton_iterations}};
   report["levels"] = json::array();
@@ -343,7 +361,7 @@ json map_mesh(const Settings& settings, const std::string& input, const std::str
   const double distortion_seconds = seconds_since(d0);
   const auto w0 = std::chrono::steady_clock::now();
   bool written = false;
-  if(r.validation.is_valid())
+  if(r.returned_map != SMSP::Returned_map::NONE)
   {
     Mesh sphere = mesh;
     for(vertex_descriptor u : vertices(sphere)) sphere.point(u) = spm[u];
@@ -503,7 +521,7 @@ int run(int argc, char** argv)
     ("optimize-seconds", po::value<double>(&settings.optimize_seconds), "time limit for the optimization")
     ("conformal-weight", po::value<double>(&settings.conformal_weight)->default_value(settings.conformal_weight),
      "with --optimize area: the weight of the conformal term; larger keeps angles better and areas less well")
-    ("max-seconds", po::value<double>(&settings.max_seconds), "time limit for the solver")
+    ("max-seconds", po::value<double>(&settings.max_seconds), "time limit for the whole run (build, solve, optimization)")
     ("max-memory", po::value<double>(&memory_limit_mb)->default_value(default_memory_limit_mb(), "3/4 of the RAM"),
      "memory limit in MB (0: none): a mesh whose estimate exceeds it is refused before it is read, and an "
      "allocation past it ends the run with a message")

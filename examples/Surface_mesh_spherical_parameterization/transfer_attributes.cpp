@@ -77,8 +77,8 @@ int main(int argc, char** argv)
 
   // B with the values, as the PLY writer writes them: colors, or one double property per column.
   Mesh out = b.mesh;
-  auto copied_sphere = out.property_map<Mesh::Vertex_index, K::Point_3>("v:smsp_sphere").first;
-  auto copied_values = out.property_map<Mesh::Vertex_index, Eigen::VectorXd>("v:values").first;
+  auto copied_sphere = out.add_property_map<Mesh::Vertex_index, K::Point_3>("v:smsp_sphere").first;
+  auto copied_values = out.add_property_map<Mesh::Vertex_index, Eigen::VectorXd>("v:values").first;
   out.remove_property_map(copied_sphere);
   out.remove_property_map(copied_values);
   if(table.empty())

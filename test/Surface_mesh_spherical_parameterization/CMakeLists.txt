@@ -183,27 +183,29 @@ if(TARGET render_spheres)
 endif()
 
 # The benchmark runs (its tables are produced by hand, in Release, outside ctest).
-add_test(NAME benchmark_smoke COMMAND benchmark_sphere --weights tutte,authalic ${data}/dragknob.off)
-# After the seven columns from the solver to the certificate (CMake's regular expressions have no {n}):
-# the total, one Laplacian solve, their ratio.
-set_tests_properties(benchmark_smoke PROPERTIES PASS_REGULAR_EXPRESSION
-                     "dragknob.off \\| 161 \\| authalic \\| [^|]*\\| [^|]*\\| [^|]*\\| [^|]*\\| [^|]*\\| [^|]*\\| [^|]*\\| [0-9.]+ \\| 0\\.[0-9][0-9][0-9][0-9] \\| [0-9]+\\.[0-9] \\|.*certified")
-add_test(NAME benchmark_diagnosis COMMAND benchmark_sphere --weights tutte --max-seconds 0 ${data}/spot.off)
-set_tests_properties(benchmark_diagnosis PROPERTIES PASS_REGULAR_EXPRESSION
-                     "spot.off \\| 2930 \\| tutte .*bijective, not converged.*did not converge stopped.*\n- [^\n]*spot.off, tutte, block-ldlt: largest residual [0-9.e+-]+ at vertex")
-add_test(NAME benchmark_profile COMMAND benchmark_sphere --weights tutte --profile ${data}/spot.off)
-set_tests_properties(benchmark_profile PROPERTIES PASS_REGULAR_EXPRESSION
-                     "Profile of spot.off, tutte, block-ldlt.*\n\\| 2930 \\| [1-9][0-9]* \\| [1-9][0-9]* \\|.*Total: [1-9][0-9]* factorizations")
-add_test(NAME benchmark_distortion_smoke COMMAND benchmark_distortion --max-seconds 30 ${data}/dragknob.off)
-set_tests_properties(benchmark_distortion_smoke PROPERTIES
-                     PASS_REGULAR_EXPRESSION "dragknob.off \\| 161 \\| two-hemispheres \\| [0-9.]+ / [0-9.]+ \\|.* \\| 0 \\| bijective")
+if(TARGET benchmark_sphere)
+  add_test(NAME benchmark_smoke COMMAND benchmark_sphere --weights tutte,authalic ${data}/dragknob.off)
+  # After the seven columns from the solver to the certificate (CMake's regular expressions have no {n}):
+  # the total, one Laplacian solve, their ratio.
+  set_tests_properties(benchmark_smoke PROPERTIES PASS_REGULAR_EXPRESSION
+                       "dragknob.off \\| 161 \\| authalic \\| [^|]*\\| [^|]*\\| [^|]*\\| [^|]*\\| [^|]*\\| [^|]*\\| [^|]*\\| [0-9.]+ \\| 0\\.[0-9][0-9][0-9][0-9] \\| [0-9]+\\.[0-9] \\|.*certified")
+  add_test(NAME benchmark_diagnosis COMMAND benchmark_sphere --weights tutte --max-seconds 0 ${data}/spot.off)
+  set_tests_properties(benchmark_diagnosis PROPERTIES PASS_REGULAR_EXPRESSION
+                       "spot.off \\| 2930 \\| tutte .*bijective, not converged.*did not converge stopped.*\n- [^\n]*spot.off, tutte, block-ldlt: largest residual [0-9.e+-]+ at vertex")
+  add_test(NAME benchmark_profile COMMAND benchmark_sphere --weights tutte --profile ${data}/spot.off)
+  set_tests_properties(benchmark_profile PROPERTIES PASS_REGULAR_EXPRESSION
+                       "Profile of spot.off, tutte, block-ldlt.*\n\\| 2930 \\| [1-9][0-9]* \\| [1-9][0-9]* \\|.*Total: [1-9][0-9]* factorizations")
+  add_test(NAME benchmark_distortion_smoke COMMAND benchmark_distortion --max-seconds 30 ${data}/dragknob.off)
+  set_tests_properties(benchmark_distortion_smoke PROPERTIES
+                       PASS_REGULAR_EXPRESSION "dragknob.off \\| 161 \\| two-hemispheres \\| [0-9.]+ / [0-9.]+ \\|.* \\| 0 \\| bijective")
 
-add_test(NAME benchmark_applications_smoke COMMAND benchmark_applications --queries 2000 --level 3 --degree 8 ${data}/dragknob.off)
-set_tests_properties(benchmark_applications_smoke PROPERTIES
-                     PASS_REGULAR_EXPRESSION "dragknob.off \\| 318 \\| certified, area optimizer \\|.*\\| 6000 of 6000 \\|.*\n\\| dragknob.off \\| area optimizer \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| 0 \\|")
-add_test(NAME benchmark_optimize_smoke COMMAND benchmark_optimize --modes area,isometric ${data}/dragknob.off)
-set_tests_properties(benchmark_optimize_smoke PROPERTIES
-                     PASS_REGULAR_EXPRESSION "dragknob.off \\| 161 \\|.*\\| isometric \\|.*\\| certified \\|")
+  add_test(NAME benchmark_applications_smoke COMMAND benchmark_applications --queries 2000 --level 3 --degree 8 ${data}/dragknob.off)
+  set_tests_properties(benchmark_applications_smoke PROPERTIES
+                       PASS_REGULAR_EXPRESSION "dragknob.off \\| 318 \\| certified, area optimizer \\|.*\\| 6000 of 6000 \\|.*\n\\| dragknob.off \\| area optimizer \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| 0 \\|")
+  add_test(NAME benchmark_optimize_smoke COMMAND benchmark_optimize --modes area,isometric ${data}/dragknob.off)
+  set_tests_properties(benchmark_optimize_smoke PROPERTIES
+                       PASS_REGULAR_EXPRESSION "dragknob.off \\| 161 \\|.*\\| isometric \\|.*\\| build \\|.*\\| certified \\|")
+endif()
 
 # The manual builds with zero doxygen warnings.
 find_package(Doxygen QUIET)

@@ -180,7 +180,12 @@ void test_remeshing()
     Mesh remeshed;
     const SMSP::Resampling_report r = SMSP::resample_on_sphere(spot, spm, sphere, remeshed);
     typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
-    CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> tree(faces(spot).first, faces(spot).second, spot);
+#if CGAL_VERSION_NR >= 1060000000
+    typedef CGAL::AABB_traits_3<K, Primitive> Traits;
+#else
+    typedef CGAL::AABB_traits<K, Primitive> Traits;
+#endif
+    CGAL::AABB_tree<Traits> tree(faces(spot).first, faces(spot).second, spot);
     std::size_t on_spot = 0;
     for(auto v : vertices(remeshed)) on_spot += tree.squared_distance(remeshed.point(v)) < 1e-24;
     SMSP_CHECK(r.is_valid() && SMSP::validate_triangle_mesh(remeshed).is_valid() && r.vertices == num_vertices(sphere),

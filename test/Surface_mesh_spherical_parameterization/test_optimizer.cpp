@@ -329,9 +329,37 @@ int main()
     SMSP::Area_preserving_optimizer<> wrong;
     wrong.conformal_weight() = -1;
     const SMSP::Parameterization_result p = SMSP::parameterize(m, spm, SMSP::distortion_optimizer(wrong));
-    SMSP_CHECK(p.is_valid() && p.optimization.status == SMSP::ERROR_INVALID_PARAMETER
-                 && p.message.find("; not optimized: ") != std::string::npos,
+    SMSP_CHECK(p.is_valid() && p.optimization.status == SMSP::ERROR_INVALID_PARAMETER && p.solved
+                 && p.returned_map == SMSP::Returned_map::NULLSPACE && p.message.find("; not optimized: ") != std::string::npos,
                "parameterize with a negative conformal weight: " << p.message);
+  }
+
+  // The pipeline with an optimizer: its build is the map, without a nullspace solve; a build
+  // that fails falls back to the solve; the time limit bounds the whole run.
+  {
+    Mesh m = read("data/spot.off");
+    auto spm = m.add_property_map<V, Point_3>("v:s", Point_3(0, 0, 0)).first;
+    const SMSP::Parameterization_result built =
+      SMSP::parameterize(m, spm, SMSP::distortion_optimizer(SMSP::Area_preserving_optimizer<>()));
+    SMSP_CHECK(built.is_valid() && built.returned_map == SMSP::Returned_map::OPTIMIZER_BUILD && !built.solved
+                 && built.timings.solve == 0 && SMSP::certify_spherical_embedding(m, spm).is_bijective,
+               "spot: the optimizer's build, no solve: " << built.message);
+
+    for(V v : vertices(m)) spm[v] = Point_3(0, 0, 0);
+    const SMSP::Parameterization_result none = SMSP::parameterize(
+      m, spm, SMSP::distortion_optimizer(SMSP::Area_preserving_optimizer<>(), CGAL::parameters::maximum_running_time(0.)));
+    SMSP_CHECK(none.status == SMSP::ERROR_NOT_CONVERGED && none.returned_map == SMSP::Returned_map::NONE && !none.solved
+                 && map_points(m, spm) == std::vector<Point_3>(num_vertices(m), Point_3(0, 0, 0)),
+               "spot, no time: no map, the sphere map untouched: " << none.message);
+
+    // The optimizer's own time limit stops its build at once: the nullspace map, certified.
+    SMSP::Optimizer_options no_time;
+    no_time.max_seconds = 0;
+    const SMSP::Parameterization_result solved =
+      SMSP::parameterize(m, spm, SMSP::distortion_optimizer(SMSP::Area_preserving_optimizer<>(no_time)));
+    SMSP_CHECK(solved.is_valid() && solved.returned_map == SMSP::Returned_map::NULLSPACE && solved.solved
+                 && solved.solver.residual <= 1e-10 && solved.message.find("build failed") != std::string::npos,
+               "spot, the build stopped: the nullspace map: " << solved.message);
   }
 
   // On one thread or two, the same map to the bit: on two, spot's 5,856 faces and the larger
@@ -376,8 +404,15 @@ int main()
               << d.log_area.mean << " max " << d.log_area.max << std::endl;
     // Certified, and far below the nullspace map's energy; the bounds the tube meets are not met
     // here (see the manual, section Maps of Low Distortion).
-    SMSP_CHECK(r.is_valid() && r.optimization.energy < 1e-10 * r.optimization.start_energy,
-               "four limbs: certified, energy " << r.optimization.start_energy << " -> " << r.optimization.energy);
+    auto nullspace = body.add_property_map<V, Point_3>("v:nullspace").first;
+    const SMSP::Parameterization_result solved = SMSP::parameterize(body, nullspace);
+    SMSP_CHECK(solved.certificate.is_bijective, "four limbs: nullspace map: " << solved.message);
+    SMSP::Optimizer_options measure_only;
+    measure_only.max_iterations = 0;
+    const double nullspace_energy = SMSP::Area_preserving_optimizer<>(measure_only)
+                                      .optimize(body, get(CGAL::vertex_index, body), body.points(), nullspace).start_energy;
+    SMSP_CHECK(r.is_valid() && r.optimization.energy < 1e-10 * nullspace_energy,
+               "four limbs: certified, energy " << r.optimization.energy << " against the nullspace map's " << nullspace_energy);
   }
   return smsp_finish();
 }

@@ -295,7 +295,7 @@ static void test_tangled_relaxation()
 {
   Mesh m, start;
   read_stalled_triceratops(m, start);
-  const auto wm = m.property_map<Mesh::Edge_index, double>("e:w").first;
+  const auto wm = m.add_property_map<Mesh::Edge_index, double>("e:w").first;
   const SMSP::internal::Spherical_system s = SMSP::internal::make_spherical_system(m, get(CGAL::vertex_index, m), wm);
   SMSP::internal::Positions x;
   for(auto v : vertices(start))
@@ -315,7 +315,7 @@ static void test_residual_diagnosis()
 {
   Mesh m, start;
   read_stalled_triceratops(m, start);
-  const auto wm = m.property_map<Mesh::Edge_index, double>("e:w").first;
+  const auto wm = m.add_property_map<Mesh::Edge_index, double>("e:w").first;
   auto spm = m.add_property_map<Mesh::Vertex_index, Point_3>("v:smsp_sphere").first;
   for(auto v : vertices(m)) spm[v] = start.point(v);
   const SMSP::Residual_diagnosis d = SMSP::diagnose_residual(m, spm, wm);

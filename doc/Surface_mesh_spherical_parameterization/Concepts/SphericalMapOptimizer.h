@@ -9,8 +9,8 @@ The concept `SphericalMapOptimizer` describes a stage that lowers the distortion
 map while keeping it a certified bijective embedding: every accepted iterate keeps every face
 positively oriented about the origin (exact test), so the covering degree stays 1, and the
 result is certified again before it is written. `parameterize()` runs a model given as the named
-parameter `distortion_optimizer` after the solve: `optimize()` from the solver's map if it is
-certified, otherwise `build()`.
+parameter `distortion_optimizer`: `build()` first, and only if that fails the nullspace solve,
+then `optimize()` from the solver's map.
 
 `parameterize()` keeps a copy of the optimizer it is given, so a model must be copy
 constructible.

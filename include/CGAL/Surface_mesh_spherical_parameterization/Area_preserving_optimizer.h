@@ -30,9 +30,8 @@ namespace Surface_mesh_spherical_parameterization {
 /// step solved by `SparseLinearAlgebraTraits_d`), with a line search that accepts only steps
 /// keeping every face positive (exact orientation test).
 ///
-/// `optimize()` and `build()` are those of the concept: the map is built coarse to fine on the
-/// collapse hierarchy (every level optimized, so that protrusions are never squeezed), and
-/// `optimize()` continues from the start instead where the start has the lower energy.
+/// `build()` makes the map coarse to fine on the collapse hierarchy (every level optimized, so
+/// that protrusions are never squeezed); `optimize()` takes Newton steps from a certified start.
 ///
 /// \tparam SparseLinearAlgebraTraits_d a model of `SparseLinearAlgebraWithFactorTraits_d` for
 ///         symmetric positive definite systems; `%Default` is

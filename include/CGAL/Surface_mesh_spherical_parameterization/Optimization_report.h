@@ -14,6 +14,7 @@
 
 #include <cstddef>
 #include <limits>
+#include <vector>
 
 namespace CGAL {
 namespace Surface_mesh_spherical_parameterization {
@@ -41,13 +42,23 @@ struct Optimizer_options
 };
 
 /// \ingroup PkgSphericalParameterizationOptimizers
+/// \brief what a build did on one level of the collapse hierarchy (the per-level profile).
+struct Optimization_level_report
+{
+  std::size_t vertices = 0;    ///< vertices of the level
+  std::size_t iterations = 0;  ///< Newton steps accepted on the level (0 on a level not optimized, see `Optimizer_options::growth`)
+  double energy = std::numeric_limits<double>::infinity();  ///< the level's energy when it was left (infinite on a level not optimized)
+  double seconds = 0;          ///< time on the level: re-insertion, local moves and Newton steps
+};
+
+/// \ingroup PkgSphericalParameterizationOptimizers
 /// \brief what a model of `SphericalMapOptimizer` did.
 struct Optimization_report
 {
   /// `OK` if the sphere map holds a certified bijective map (never more distorted, in the
   /// optimizer's energy, than a given start); `ERROR_NOT_BIJECTIVE` if the given start was not
-  /// certified (the map is then untouched); `ERROR_NOT_CONVERGED` if a build from scratch was
-  /// stopped before it reached the input mesh; `ERROR_INVALID_PARAMETER` for a mesh that is not
+  /// certified or the build's map could not be certified (the map is then untouched);
+  /// `ERROR_NOT_CONVERGED` if a build was stopped before it reached the input mesh; `ERROR_INVALID_PARAMETER` for a mesh that is not
   /// a closed genus-0 triangle mesh with faces of positive area, or a negative or infinite
   /// conformal weight (the map is then untouched); `ERROR_LINEAR_SOLVER` if no
   /// step could be solved
@@ -55,9 +66,10 @@ struct Optimization_report
   std::size_t iterations = 0;        ///< Newton steps accepted on the input mesh
   std::size_t level_iterations = 0;  ///< Newton steps accepted on the coarser levels of the build
   std::size_t levels = 0;            ///< levels optimized by Newton in the build, the input mesh included
+  std::vector<Optimization_level_report> level_reports;  ///< every level of the build, coarse to fine (empty for `optimize()`)
   double start_energy = std::numeric_limits<double>::infinity();  ///< the energy of the start (infinite if none was given)
   double energy = std::numeric_limits<double>::infinity();        ///< the energy of the result
-  bool kept_start = false;  ///< the result descends from the given start rather than from the build
+  bool kept_start = false;  ///< the result descends from a given start (`optimize()`), not from a build
   bool cancelled = false;   ///< the time limit or the progress callback stopped the optimization
   double seconds = 0;       ///< time spent
   Distortion_measures start_distortion;  ///< the distortion of the start (if one was given)

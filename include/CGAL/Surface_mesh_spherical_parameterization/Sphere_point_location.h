@@ -11,9 +11,16 @@
 #include <CGAL/Surface_mesh_spherical_parameterization/Error_code.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/verify.h>
 
-#include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
+#include <CGAL/version.h>
+// CGAL 6.0 renamed the AABB traits and primitives with a _3 suffix (the old headers warn).
+#if CGAL_VERSION_NR >= 1060000000
+#include <CGAL/AABB_traits_3.h>
+#include <CGAL/AABB_triangle_primitive_3.h>
+#else
+#include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_triangle_primitive.h>
+#endif
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -93,8 +100,13 @@ class Sphere_point_location
   typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
   typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
   typedef typename std::vector<K::Triangle_3>::const_iterator Triangle_iterator;
+#if CGAL_VERSION_NR >= 1060000000
+  typedef CGAL::AABB_triangle_primitive_3<K, Triangle_iterator> Primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits_3<K, Primitive>> Tree;
+#else
   typedef CGAL::AABB_triangle_primitive<K, Triangle_iterator> Primitive;
   typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> Tree;
+#endif
 
 public:
   /// the location type

@@ -24,6 +24,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <type_traits>
 
@@ -53,9 +54,20 @@ struct Stage_timings
   double validate = 0;  ///< `validate_triangle_mesh()`
   double weights = 0;   ///< computing or checking the edge weights
   double initial = 0;   ///< the initializer
-  double solve = 0;     ///< the nonlinear solver
+  double solve = 0;     ///< the nonlinear solver, if it ran
   double certify = 0;   ///< `certify_spherical_embedding()`
-  double optimize = 0;  ///< the `distortion_optimizer`, if one was given
+  double optimize = 0;  ///< the `distortion_optimizer` (its build, and its optimization of the solver's map if it ran), if one was given
+};
+
+/// \ingroup PkgSphericalParameterizationMainFunction
+/// \brief which map `parameterize()` left in the sphere map.
+enum class Returned_map
+{
+  NONE,                ///< none: the input, the weights or the initializer were refused, or the run was stopped before any map was made (the sphere map is untouched)
+  NULLSPACE,           ///< the nonlinear solver's map (its last iterate if it did not converge)
+  OPTIMIZER_BUILD,     ///< the `distortion_optimizer`'s map, built coarse to fine; the nullspace system was not solved
+  OPTIMIZED_NULLSPACE, ///< the solver's map lowered by the `distortion_optimizer` (whose build failed)
+  BASELINE             ///< the map of a baseline `method`
 };
 
 /// \ingroup PkgSphericalParameterizationMainFunction
@@ -66,7 +78,9 @@ struct Parameterization_result
   std::string message;           ///< one line explaining the status
   Validation_report validation;  ///< the input check
   Weights_report weights;        ///< the weights used
-  Solver_report solver;          ///< iterations and residual
+  Returned_map returned_map = Returned_map::NONE;  ///< which map the sphere map holds; `message` says why
+  bool solved = false;           ///< the nonlinear solver ran (`solver` is then its report)
+  Solver_report solver;          ///< iterations and residual of the solve, if it ran
   Certificate certificate;       ///< the exact certificate of the output
   Optimization_report optimization;  ///< what the `distortion_optimizer` did, if one was given
   Stage_timings timings;         ///< time per stage
@@ -83,6 +97,11 @@ struct Parameterization_result
 /// The status is `OK` only when the residual of the 4n equations reached the tolerance and the
 /// certificate proved the embedding bijective; otherwise `spm` still holds the last iterate
 /// (or is untouched if validation or weights failed) and `certificate` says what it is.
+///
+/// With a `distortion_optimizer`, its map of low distortion is the answer: it is built first,
+/// and the nullspace system is solved only if the build fails (the solver's map is then
+/// lowered by the optimizer, or returned as it is). `returned_map` and `message` say which map
+/// `spm` holds and why.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph`, `HalfedgeListGraph` and `EdgeListGraph`
 /// \tparam VertexSphereMap a model of `ReadWritePropertyMap` with `%vertex_descriptor` as key
@@ -150,22 +169,23 @@ struct Parameterization_result
 ///     \cgalParamDefault{the solver's}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{maximum_running_time}
-///     \cgalParamDescription{a time limit for the solve, in seconds}
+///     \cgalParamDescription{a time limit for the whole run, in seconds: the solve, the
+///       `distortion_optimizer`'s build and optimization (which also keep their own limits)}
 ///     \cgalParamType{`double`}
 ///     \cgalParamDefault{none}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{distortion_optimizer}
-///     \cgalParamDescription{lowers the distortion after the solve: `optimize()` from the solver's
-///       map if it is certified, otherwise `build()` (the nullspace map of a long protrusion cannot be
-///       represented in double precision); the status is then `OK` if the optimizer's map is certified
-///       bijective, whether or not the solver converged, and `certificate` is that of the optimized map;
-///       if the optimizer fails (`optimization.status`), the result is the solver's, and the message
-///       ends with why it was not optimized}
+///     \cgalParamDescription{makes the map one of low distortion: its `build()` runs instead of the
+///       solve, and the status is `OK` if its map is certified bijective; only if the build fails
+///       does the solve run, followed by `optimize()` from the solver's map if that is certified;
+///       if the optimizer fails there too (`optimization.status`), the result is the solver's, and
+///       the message ends with why it was not optimized}
 ///     \cgalParamType{a model of `SphericalMapOptimizer`, e.g. `Area_preserving_optimizer<>`}
 ///     \cgalParamDefault{none}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{progress_callback}
-///     \cgalParamDescription{called about once a second during the solve; returning `false` cancels}
+///     \cgalParamDescription{called about once a second during the solve; returning `false` cancels
+///       (the `distortion_optimizer` has its own, `Optimizer_options::progress`)}
 ///     \cgalParamType{<code>#Progress_callback</code>}
 ///     \cgalParamDefault{none}
 ///   \cgalParamNEnd
@@ -181,6 +201,11 @@ Parameterization_result parameterize(TriangleMesh& tm, VertexSphereMap spm,
   typedef typename boost::graph_traits<TriangleMesh>::edge_descriptor edge_descriptor;
   typedef std::chrono::steady_clock Clock;
   auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+
+  const auto begin = Clock::now();
+  const double max_seconds = choose_parameter(get_parameter(np, internal_np::maximum_running_time),
+                                              std::numeric_limits<double>::infinity());
+  auto remaining_seconds = [&] { return max_seconds - since(begin); };
 
   Parameterization_result r;
   auto finish = [&r](Error_code code, const std::string& message) {
@@ -218,59 +243,104 @@ Parameterization_result parameterize(TriangleMesh& tm, VertexSphereMap spm,
 
   const Method method = choose_parameter(get_parameter(np, smsp_np::method), Method::NULLSPACE);
   if(method != Method::NULLSPACE)
-    return internal::run_baseline(method, get_parameter(np, smsp_np::initializer), tm, vim, vpm, wm, spm, r);
-
-  auto solver = choose_parameter(get_parameter(np, smsp_np::nonlinear_solver), Multilevel_solver<>());
-  if constexpr(internal::uses_initial_embedding<decltype(solver)>::value)
   {
-    t = Clock::now();
-    auto init = choose_parameter(get_parameter(np, smsp_np::initializer), Stereographic_initializer<>());
-    const Error_code init_status = init.initialize(tm, vim, vpm, wm, spm);
-    r.timings.initial = since(t);
-    if(init_status != OK) return finish(init_status, std::string(get_error_message(init_status)) + " (initial embedding)");
+    internal::run_baseline(method, get_parameter(np, smsp_np::initializer), tm, vim, vpm, wm, spm, r);
+    if(r.status == OK || r.status == ERROR_NOT_BIJECTIVE) r.returned_map = Returned_map::BASELINE;
+    return r;
   }
 
-  t = Clock::now();
-  Solver_options& options = solver.options();
-  options.tolerance = choose_parameter(get_parameter(np, smsp_np::tolerance), options.tolerance);
-  options.max_sweeps = choose_parameter(get_parameter(np, internal_np::number_of_iterations), options.max_sweeps);
-  options.max_seconds = choose_parameter(get_parameter(np, internal_np::maximum_running_time), options.max_seconds);
-  options.progress = choose_parameter(get_parameter(np, smsp_np::progress_callback), options.progress);
-  r.solver = solver.solve(tm, vim, wm, spm);
-  r.timings.solve = since(t);
-
-  t = Clock::now();
-  r.certificate = certify_spherical_embedding(tm, spm);
-  r.timings.certify = since(t);
-
-  std::string not_optimized;  // why the result is not the optimizer's, if one was given
-  if constexpr(!is_default_parameter<NamedParameters, smsp_np::distortion_optimizer_t>::value)
-  {
-    t = Clock::now();
-    auto optimizer = get_parameter(np, smsp_np::distortion_optimizer);
-    r.optimization = r.certificate.is_bijective ? optimizer.optimize(tm, vim, vpm, spm) : optimizer.build(tm, vim, vpm, spm);
-    r.timings.optimize = since(t);
-    if(r.optimization.is_valid())
+  // The nullspace solve: the solver's map in `spm`, certified.
+  auto solve = [&]() {
+    auto solver = choose_parameter(get_parameter(np, smsp_np::nonlinear_solver), Multilevel_solver<>());
+    if constexpr(internal::uses_initial_embedding<decltype(solver)>::value)
     {
-      r.certificate = certify_spherical_embedding(tm, spm);
-      const std::string state = "energy " + internal::format_double(r.optimization.start_energy) + " -> "
-                                + internal::format_double(r.optimization.energy) + ", certificate: " + r.certificate.verdict();
-      if(r.certificate.is_bijective) return finish(OK, "certified bijective; optimized, " + state);
+      auto t = Clock::now();
+      auto init = choose_parameter(get_parameter(np, smsp_np::initializer), Stereographic_initializer<>());
+      const Error_code init_status = init.initialize(tm, vim, vpm, wm, spm);
+      r.timings.initial = since(t);
+      if(init_status != OK) return finish(init_status, std::string(get_error_message(init_status)) + " (initial embedding)");
     }
-    not_optimized = r.optimization.is_valid() ? std::string("; the optimized map is not certified")
-                                              : std::string("; not optimized: ") + get_error_message(r.optimization.status);
-  }
+    auto t = Clock::now();
+    Solver_options& options = solver.options();
+    options.tolerance = choose_parameter(get_parameter(np, smsp_np::tolerance), options.tolerance);
+    options.max_sweeps = choose_parameter(get_parameter(np, internal_np::number_of_iterations), options.max_sweeps);
+    options.max_seconds = (std::min)(options.max_seconds, remaining_seconds());
+    options.progress = choose_parameter(get_parameter(np, smsp_np::progress_callback), options.progress);
+    r.solver = solver.solve(tm, vim, wm, spm);
+    r.solved = true;
+    r.returned_map = Returned_map::NULLSPACE;
+    r.timings.solve = since(t);
+    t = Clock::now();
+    r.certificate = certify_spherical_embedding(tm, spm);
+    r.timings.certify = since(t);
+    return r;
+  };
+  // The status and message of the solver's map; `note` says why it is not the optimizer's.
+  auto finish_solved = [&](const std::string& note) {
+    const std::string state = "residual " + internal::format_double(r.solver.residual) + ", certificate: "
+                              + r.certificate.verdict() + note;
+    if(r.solver.status != OK)
+      return finish(r.solver.status, std::string(get_error_message(r.solver.status))
+                                     + (r.solver.cancelled ? " (stopped by the time limit or the callback)" : "")
+                                     + "; " + state);
+    if(!r.certificate.is_bijective)
+      return finish(ERROR_NOT_BIJECTIVE, std::string(get_error_message(ERROR_NOT_BIJECTIVE)) + "; " + state
+                                         + (r.solver.min_alpha <= 0 ? "; degenerate solution (some alpha_i <= 0)" : ""));
+    return finish(OK, "certified bijective; " + state);
+  };
 
-  const std::string state = "residual " + internal::format_double(r.solver.residual) + ", certificate: "
-                            + r.certificate.verdict() + not_optimized;
-  if(r.solver.status != OK)
-    return finish(r.solver.status, std::string(get_error_message(r.solver.status))
-                                   + (r.solver.cancelled ? " (stopped by the time limit or the callback)" : "")
-                                   + "; " + state);
-  if(!r.certificate.is_bijective)
-    return finish(ERROR_NOT_BIJECTIVE, std::string(get_error_message(ERROR_NOT_BIJECTIVE)) + "; " + state
-                                       + (r.solver.min_alpha <= 0 ? "; degenerate solution (some alpha_i <= 0)" : ""));
-  return finish(OK, "certified bijective; " + state);
+  if constexpr(is_default_parameter<NamedParameters, smsp_np::distortion_optimizer_t>::value)
+  {
+    solve();
+    if(r.returned_map != Returned_map::NULLSPACE) return r;  // the initializer failed
+    return finish_solved("");
+  }
+  else
+  {
+    auto optimizer = get_parameter(np, smsp_np::distortion_optimizer);
+    const Optimizer_options own = optimizer.options();
+    bool stopped = false;  // the optimizer's progress callback said stop: no solve after it
+    if(own.progress)
+      optimizer.options().progress = [&stopped, &own](const Solver_progress& p) { return own.progress(p) || !(stopped = true); };
+    // Runs `operation` of the optimizer within what is left of both time limits.
+    auto run_optimizer = [&](auto operation) {
+      optimizer.options().max_seconds = (std::min)(own.max_seconds - r.timings.optimize, remaining_seconds());
+      const auto t = Clock::now();
+      r.optimization = operation();
+      r.timings.optimize += since(t);
+      if(!r.optimization.is_valid()) return false;
+      const auto c = Clock::now();
+      r.certificate = certify_spherical_embedding(tm, spm);
+      r.timings.certify += since(c);
+      return r.certificate.is_bijective;
+    };
+    auto energy = [&r] {
+      return "energy " + internal::format_double(r.optimization.energy) + ", certificate: " + r.certificate.verdict();
+    };
+    if(run_optimizer([&] { return optimizer.build(tm, vim, vpm, spm); }))
+    {
+      r.returned_map = Returned_map::OPTIMIZER_BUILD;
+      return finish(OK, "certified bijective; built by the distortion optimizer (no nullspace solve needed), " + energy());
+    }
+    const std::string build_failed = std::string("the optimizer's build failed: ")
+                                     + (r.optimization.is_valid() ? "its map is not certified" : get_error_message(r.optimization.status))
+                                     + (r.optimization.cancelled ? " (stopped by the time limit or the callback)" : "");
+    if(stopped || !(remaining_seconds() > 0))
+      return finish(ERROR_NOT_CONVERGED, build_failed + "; no time left for the nullspace solve, no map");
+    solve();
+    if(r.returned_map != Returned_map::NULLSPACE) return r;  // the initializer failed
+    if(!r.certificate.is_bijective) return finish_solved("; " + build_failed);
+    if(run_optimizer([&] { return optimizer.optimize(tm, vim, vpm, spm); }))
+    {
+      if(r.optimization.iterations == 0) return finish_solved("; " + build_failed + "; the optimizer found no better map");
+      r.returned_map = Returned_map::OPTIMIZED_NULLSPACE;
+      return finish(OK, "certified bijective; the nullspace map optimized (" + build_failed + "), " + energy());
+    }
+    r.certificate = certify_spherical_embedding(tm, spm);  // the solver's map, untouched by a failed optimize()
+    return finish_solved("; " + build_failed + "; not optimized: "
+                         + (r.optimization.is_valid() ? std::string("the optimized map is not certified")
+                                                      : std::string(get_error_message(r.optimization.status))));
+  }
 }
 
 } // namespace Surface_mesh_spherical_parameterization

@@ -6,11 +6,14 @@
 #ifndef CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_INTERNAL_COARSE_TO_FINE_OPTIMIZATION_H
 #define CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_INTERNAL_COARSE_TO_FINE_OPTIMIZATION_H
 
+#include <CGAL/Surface_mesh_spherical_parameterization/Optimization_report.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/Collapse_hierarchy.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/reinsertion.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/sphere_map_newton.h>
 
+#include <chrono>
 #include <cstddef>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -24,6 +27,7 @@ struct Coarse_to_fine_counts
   std::size_t level_iterations = 0;  // Newton steps on the levels below the input mesh
   std::size_t iterations = 0;        // Newton steps on the input mesh
   bool solver_failed = false;
+  std::vector<Optimization_level_report> profile;  // every level, coarse to fine
 };
 
 // Per face of the level system `s`, the sum over its corners of the corner's lumped area
@@ -82,6 +86,7 @@ bool optimize_coarse_to_fine(std::vector<Collapse_hierarchy::Ring> rings, const 
   for(std::size_t k = rounds + 1; k-- > 0;)
   {
     if(stop()) return false;
+    const auto level_start = std::chrono::steady_clock::now();
     std::pair<std::size_t, std::size_t> records(0, 0);
     if(k < rounds)
     {
@@ -106,7 +111,11 @@ bool optimize_coarse_to_fine(std::vector<Collapse_hierarchy::Ring> rings, const 
     }
     else
       made = make_equilateral_problem(s.faces, level_face_areas(s, level_vertices, lumped), problem);
-    if(!made) continue;
+    if(!made)
+    {
+      counts.profile.push_back(Optimization_level_report{s.n, 0, std::numeric_limits<double>::infinity(), 0.});
+      continue;
+    }
     Sphere_map_newton<LinearSolver> newton(problem, s.n, solver, parallel);
     // Every round, the re-inserted vertices move off the spots where they were placed (beside
     // the vertex they were collapsed into, with faces of almost no area), so that the next
@@ -124,14 +133,20 @@ bool optimize_coarse_to_fine(std::vector<Collapse_hierarchy::Ring> rings, const 
       newton.local_sweeps(level_energy, xl, inserted, 2);
     if(!finest && double(s.n) >= growth * double(solved))
       r = newton.run(level_energy, xl, level_iterations, level_tolerance, stop);
+    Optimization_level_report level;
+    level.vertices = s.n;
     if(finest || double(s.n) >= growth * double(solved))
     {
       solved = s.n;
       (finest ? counts.iterations : counts.level_iterations) += r.iterations;
       counts.solver_failed = counts.solver_failed || r.solver_failed;
       ++counts.levels;
+      level.iterations = r.iterations;
+      level.energy = r.energy;
     }
     for(std::size_t i = 0; i < s.n; ++i) x[level_vertices[i]] = xl[i];
+    level.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - level_start).count();
+    counts.profile.push_back(level);
   }
   return true;
 }

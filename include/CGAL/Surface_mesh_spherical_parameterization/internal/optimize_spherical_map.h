@@ -22,6 +22,7 @@
 
 #include <chrono>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -40,39 +41,13 @@ inline bool is_valid_energy(const Area_terms& energy)
 }
 inline bool is_valid_energy(const Symmetric_dirichlet_terms&) { return true; }
 
-// What `optimize()` of the optimizer models does, for the face energy `energy`:
-// with `use_start`, the map in `spm` must be certified (else ERROR_NOT_BIJECTIVE, untouched);
-// the map is built coarse to fine (optimize_coarse_to_fine()), and if the start has the lower
-// energy, Newton steps continue from the start instead. Every accepted iterate keeps every face
-// positive; the result is certified again before it is written. With `parallel`, the loops
-// over the faces of the Newton steps run on two threads.
-template <typename LinearSolver, typename Energy, typename TriangleMesh, typename VertexIndexMap,
-          typename VertexPointMap, typename VertexSphereMap>
-Optimization_report optimize_spherical_map(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm,
-                                           VertexSphereMap spm, bool use_start, const Energy& energy,
-                                           const Optimizer_options& options, LinearSolver& solver, bool parallel)
+// The positions of the input mesh in index order and the distortion problem of its faces;
+// false for a mesh with faces of no area.
+template <typename TriangleMesh, typename VertexIndexMap, typename VertexPointMap>
+bool make_mesh_problem(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm, Positions& mesh,
+                       Distortion_problem& problem)
 {
-  typedef typename boost::property_traits<VertexSphereMap>::value_type Point;
-  const auto begin = std::chrono::steady_clock::now();
-  Optimization_report report;
-  auto finish = [&](Error_code status) {
-    report.status = status;
-    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-    return report;
-  };
-  if(!is_valid_energy(energy)) return finish(ERROR_INVALID_PARAMETER);
-  const std::size_t n = num_vertices(tm);
-  if(use_start)
-  {
-    if(!certify_spherical_embedding(tm, spm).is_bijective) return finish(ERROR_NOT_BIJECTIVE);
-    report.start_distortion = measure_distortion(tm, spm, CGAL::parameters::vertex_point_map(vpm));
-  }
-  Positions mesh(n), start(n), x;
-  for(auto v : vertices(tm))
-  {
-    mesh[get(vim, v)] = to_eigen3(get(vpm, v));
-    if(use_start) start[get(vim, v)] = to_eigen3(get(spm, v)).normalized();
-  }
+  mesh = read_positions(tm, vim, vpm);
   std::vector<std::array<std::size_t, 3>> faces;
   for(auto f : CGAL::faces(tm))
   {
@@ -80,18 +55,59 @@ Optimization_report optimize_spherical_map(const TriangleMesh& tm, VertexIndexMa
     faces.push_back({std::size_t(get(vim, source(h, tm))), std::size_t(get(vim, target(h, tm))),
                      std::size_t(get(vim, target(next(h, tm), tm)))});
   }
-  Distortion_problem problem;
-  if(!make_distortion_problem(mesh, faces, problem)) return finish(ERROR_INVALID_PARAMETER);
+  return make_distortion_problem(mesh, faces, problem);
+}
 
+// The optimizer's limits as the stop condition reads them.
+inline Solver_options stop_limits(const Optimizer_options& options)
+{
   Solver_options limits;
   limits.max_seconds = options.max_seconds;
   limits.progress = options.progress;
   limits.progress_interval = options.progress_interval;
+  return limits;
+}
+
+// Writes `x` into `spm` and certifies it; if the certificate fails (every accepted iterate was
+// tested, so it should not), `spm` is restored.
+template <typename TriangleMesh, typename VertexIndexMap, typename VertexSphereMap>
+bool write_certified(const TriangleMesh& tm, VertexIndexMap vim, const Positions& x, VertexSphereMap spm)
+{
+  typedef typename boost::property_traits<VertexSphereMap>::value_type Point;
+  std::vector<Point> before;
+  for(auto v : vertices(tm)) before.push_back(get(spm, v));
+  write_positions(tm, vim, x, spm);
+  if(certify_spherical_embedding(tm, spm).is_bijective) return true;
+  std::size_t k = 0;
+  for(auto v : vertices(tm)) put(spm, v, before[k++]);
+  return false;
+}
+
+// What `build()` of the optimizer models does, for the face energy `energy`: the map built
+// coarse to fine (optimize_coarse_to_fine()), certified, then written into `spm` (untouched on
+// failure). With `parallel`, the loops over the faces of the Newton steps run on two threads.
+template <typename LinearSolver, typename Energy, typename TriangleMesh, typename VertexIndexMap,
+          typename VertexPointMap, typename VertexSphereMap>
+Optimization_report build_spherical_map(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm,
+                                        VertexSphereMap spm, const Energy& energy, const Optimizer_options& options,
+                                        LinearSolver& solver, bool parallel)
+{
+  const auto begin = std::chrono::steady_clock::now();
+  Optimization_report report;
+  auto finish = [&](Error_code status) {
+    report.status = status;
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    return report;
+  };
+  Positions mesh, x;
+  Distortion_problem problem;
+  if(!is_valid_energy(energy) || !make_mesh_problem(tm, vim, vpm, mesh, problem)) return finish(ERROR_INVALID_PARAMETER);
+
+  const Solver_options limits = stop_limits(options);
   Stop_condition stop_condition(limits);
   stop_condition.start();
   Solver_report progress;  // the stop condition's record: cancelled or not
   auto stop = [&] { return stop_condition(progress, report.energy); };
-
   Coarse_to_fine_counts counts;
   const bool built = optimize_coarse_to_fine(
     counterclockwise_rings(tm, vim, boost::static_property_map<double>(1.)), mesh, energy, level_energy(energy), options.growth,
@@ -100,45 +116,64 @@ Optimization_report optimize_spherical_map(const TriangleMesh& tm, VertexIndexMa
   report.iterations = counts.iterations;
   report.level_iterations = counts.level_iterations;
   report.levels = counts.levels;
-  double built_energy = built ? total_energy(problem, energy, x, parallel) : std::numeric_limits<double>::infinity();
-  if(!(built_energy < std::numeric_limits<double>::infinity()) || !all_faces_positive(problem.faces, x, parallel))
-    built_energy = std::numeric_limits<double>::infinity();
-  report.energy = built_energy;
-  if(use_start)
-  {
-    report.start_energy = total_energy(problem, energy, start, parallel);
-    if(!(built_energy < report.start_energy))
-    {
-      // The start is the better map (or the build did not finish): Newton steps from it.
-      report.kept_start = true;
-      x = start;
-      Sphere_map_newton<LinearSolver> newton(problem, n, solver, parallel);
-      const auto r = newton.run(energy, x, built ? options.max_iterations : 0, 0.1 * options.level_tolerance, stop);
-      report.iterations = r.iterations;
-      report.energy = r.energy;
-      counts.solver_failed = counts.solver_failed || r.solver_failed;
-    }
-  }
+  report.level_reports = std::move(counts.profile);
   report.cancelled = progress.cancelled;
-  if(!(report.energy < std::numeric_limits<double>::infinity()))
+  if(!built) return finish(progress.cancelled ? ERROR_NOT_CONVERGED : ERROR_INVALID_PARAMETER);
+  report.energy = total_energy(problem, energy, x, parallel);
+  if(!(report.energy < std::numeric_limits<double>::infinity()) || !all_faces_positive(problem.faces, x, parallel))
   {
-    if(!built) return finish(progress.cancelled ? ERROR_NOT_CONVERGED : ERROR_INVALID_PARAMETER);
+    report.energy = std::numeric_limits<double>::infinity();
     return finish(counts.solver_failed ? ERROR_LINEAR_SOLVER : ERROR_NOT_BIJECTIVE);
   }
-  if(report.kept_start && report.iterations == 0)  // nothing better found: the start as it was
+  if(!write_certified(tm, vim, x, spm)) return finish(ERROR_NOT_BIJECTIVE);
+  report.distortion = measure_distortion(tm, spm, CGAL::parameters::vertex_point_map(vpm));
+  return finish(OK);
+}
+
+// What `optimize()` of the optimizer models does: Newton steps from the certified map in `spm`
+// (else ERROR_NOT_BIJECTIVE, untouched), every accepted iterate keeping every face positive; the
+// result is certified again before it is written.
+template <typename LinearSolver, typename Energy, typename TriangleMesh, typename VertexIndexMap,
+          typename VertexPointMap, typename VertexSphereMap>
+Optimization_report optimize_spherical_map(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm,
+                                           VertexSphereMap spm, const Energy& energy,
+                                           const Optimizer_options& options, LinearSolver& solver, bool parallel)
+{
+  const auto begin = std::chrono::steady_clock::now();
+  Optimization_report report;
+  auto finish = [&](Error_code status) {
+    report.status = status;
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    return report;
+  };
+  Positions mesh;
+  Distortion_problem problem;
+  if(!is_valid_energy(energy) || !make_mesh_problem(tm, vim, vpm, mesh, problem)) return finish(ERROR_INVALID_PARAMETER);
+  if(!certify_spherical_embedding(tm, spm).is_bijective) return finish(ERROR_NOT_BIJECTIVE);
+  report.start_distortion = measure_distortion(tm, spm, CGAL::parameters::vertex_point_map(vpm));
+  report.kept_start = true;
+  Positions x = read_positions(tm, vim, spm);
+  for(Eigen::Vector3d& p : x) p.normalize();
+
+  const Solver_options limits = stop_limits(options);
+  Stop_condition stop_condition(limits);
+  stop_condition.start();
+  Solver_report progress;
+  auto stop = [&] { return stop_condition(progress, report.energy); };
+  Sphere_map_newton<LinearSolver> newton(problem, x.size(), solver, parallel);
+  const auto r = newton.run(energy, x, options.max_iterations, 0.1 * options.level_tolerance, stop);
+  report.start_energy = r.start_energy;
+  report.energy = r.energy;
+  report.iterations = r.iterations;
+  report.cancelled = progress.cancelled;
+  if(!(report.energy < std::numeric_limits<double>::infinity()))
+    return finish(r.solver_failed ? ERROR_LINEAR_SOLVER : ERROR_NOT_BIJECTIVE);
+  if(r.iterations == 0)  // nothing better found: the start as it was
   {
     report.distortion = report.start_distortion;
     return finish(OK);
   }
-  std::vector<Point> before;
-  for(auto v : vertices(tm)) before.push_back(get(spm, v));
-  write_positions(tm, vim, x, spm);
-  if(!certify_spherical_embedding(tm, spm).is_bijective)  // every accepted iterate was tested; checked again
-  {
-    std::size_t k = 0;
-    for(auto v : vertices(tm)) put(spm, v, before[k++]);
-    return finish(ERROR_NOT_BIJECTIVE);
-  }
+  if(!write_certified(tm, vim, x, spm)) return finish(ERROR_NOT_BIJECTIVE);
   report.distortion = measure_distortion(tm, spm, CGAL::parameters::vertex_point_map(vpm));
   return finish(OK);
 }
@@ -163,15 +198,13 @@ public:
   template <typename TriangleMesh, typename VertexIndexMap, typename VertexPointMap, typename VertexSphereMap>
   Optimization_report optimize(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm, VertexSphereMap spm)
   {
-    return optimize_spherical_map(tm, vim, vpm, spm, true, m_energy, m_options, m_linear_solver,
-                                  is_parallel<ConcurrencyTag>());
+    return optimize_spherical_map(tm, vim, vpm, spm, m_energy, m_options, m_linear_solver, is_parallel<ConcurrencyTag>());
   }
 
   template <typename TriangleMesh, typename VertexIndexMap, typename VertexPointMap, typename VertexSphereMap>
   Optimization_report build(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm, VertexSphereMap spm)
   {
-    return optimize_spherical_map(tm, vim, vpm, spm, false, m_energy, m_options, m_linear_solver,
-                                  is_parallel<ConcurrencyTag>());
+    return build_spherical_map(tm, vim, vpm, spm, m_energy, m_options, m_linear_solver, is_parallel<ConcurrencyTag>());
   }
 
 protected:
