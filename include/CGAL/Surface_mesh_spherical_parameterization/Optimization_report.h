@@ -23,8 +23,10 @@ namespace Surface_mesh_spherical_parameterization {
 /// \brief the limits of a model of `SphericalMapOptimizer`.
 struct Optimizer_options
 {
-  /// Newton steps on the input mesh; each is one factorization of a 2n x 2n system.
-  std::size_t max_iterations = 80;
+  /// Newton steps on the input mesh; each is one factorization of a 2n x 2n system. The steps
+  /// past the first few tens polish the worst faces (the largest ln-area) more than the mean,
+  /// at a cost that grows with the line search: raise it for that polish.
+  std::size_t max_iterations = 40;
   /// Newton steps on each coarser level of the build.
   std::size_t max_level_iterations = 20;
   /// the optimization of a level stops once three steps in a row each lowered the energy by
