@@ -20,7 +20,6 @@
 
 #include <boost/property_map/property_map.hpp>
 
-#include <chrono>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -58,15 +57,44 @@ bool make_mesh_problem(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMa
   return make_distortion_problem(mesh, faces, problem);
 }
 
-// The optimizer's limits as the stop condition reads them.
-inline Solver_options stop_limits(const Optimizer_options& options)
+// The report of one operation of an optimizer, with its clock and the stop condition of the
+// optimizer's limits (time and progress callback), checked between the Newton steps.
+class Optimizer_run
 {
-  Solver_options limits;
-  limits.max_seconds = options.max_seconds;
-  limits.progress = options.progress;
-  limits.progress_interval = options.progress_interval;
-  return limits;
-}
+public:
+  explicit Optimizer_run(const Optimizer_options& options) : m_limits(limits(options)), m_stop(m_limits)
+  {
+    m_stop.start();
+  }
+
+  bool stop() { return m_stop(m_progress, report.energy); }
+  bool cancelled() const { return m_progress.cancelled; }
+
+  // The report with `status`, the time spent and whether the limits stopped the operation.
+  Optimization_report finish(Error_code status)
+  {
+    report.status = status;
+    report.seconds = m_stop.seconds();
+    report.cancelled = m_progress.cancelled;
+    return report;
+  }
+
+  Optimization_report report;
+
+private:
+  static Solver_options limits(const Optimizer_options& options)
+  {
+    Solver_options limits;
+    limits.max_seconds = options.max_seconds;
+    limits.progress = options.progress;
+    limits.progress_interval = options.progress_interval;
+    return limits;
+  }
+
+  Solver_options m_limits;
+  Stop_condition m_stop;
+  Solver_report m_progress;  // the stop condition's record: cancelled or not
+};
 
 // Writes `x` into `spm` and certifies it; if the certificate fails (every accepted iterate was
 // tested, so it should not), `spm` is restored.
@@ -92,42 +120,30 @@ Optimization_report build_spherical_map(const TriangleMesh& tm, VertexIndexMap v
                                         VertexSphereMap spm, const Energy& energy, const Optimizer_options& options,
                                         LinearSolver& solver, bool parallel)
 {
-  const auto begin = std::chrono::steady_clock::now();
-  Optimization_report report;
-  auto finish = [&](Error_code status) {
-    report.status = status;
-    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-    return report;
-  };
+  Optimizer_run run(options);
+  Optimization_report& report = run.report;
   Positions mesh, x;
   Distortion_problem problem;
-  if(!is_valid_energy(energy) || !make_mesh_problem(tm, vim, vpm, mesh, problem)) return finish(ERROR_INVALID_PARAMETER);
-
-  const Solver_options limits = stop_limits(options);
-  Stop_condition stop_condition(limits);
-  stop_condition.start();
-  Solver_report progress;  // the stop condition's record: cancelled or not
-  auto stop = [&] { return stop_condition(progress, report.energy); };
+  if(!is_valid_energy(energy) || !make_mesh_problem(tm, vim, vpm, mesh, problem)) return run.finish(ERROR_INVALID_PARAMETER);
   Coarse_to_fine_counts counts;
   const bool built = optimize_coarse_to_fine(
     counterclockwise_rings(tm, vim, boost::static_property_map<double>(1.)), mesh, energy, level_energy(energy), options.growth,
     options.max_level_iterations, options.max_iterations, 0.1 * options.level_tolerance, options.level_tolerance,
-    solver, parallel, x, counts, stop);
+    solver, parallel, x, counts, [&run] { return run.stop(); });
   report.iterations = counts.iterations;
   report.level_iterations = counts.level_iterations;
   report.levels = counts.levels;
   report.level_reports = std::move(counts.profile);
-  report.cancelled = progress.cancelled;
-  if(!built) return finish(progress.cancelled ? ERROR_NOT_CONVERGED : ERROR_INVALID_PARAMETER);
+  if(!built) return run.finish(run.cancelled() ? ERROR_NOT_CONVERGED : ERROR_INVALID_PARAMETER);
   report.energy = total_energy(problem, energy, x, parallel);
   if(!(report.energy < std::numeric_limits<double>::infinity()) || !all_faces_positive(problem.faces, x, parallel))
   {
     report.energy = std::numeric_limits<double>::infinity();
-    return finish(counts.solver_failed ? ERROR_LINEAR_SOLVER : ERROR_NOT_BIJECTIVE);
+    return run.finish(counts.solver_failed ? ERROR_LINEAR_SOLVER : ERROR_NOT_BIJECTIVE);
   }
-  if(!write_certified(tm, vim, x, spm)) return finish(ERROR_NOT_BIJECTIVE);
+  if(!write_certified(tm, vim, x, spm)) return run.finish(ERROR_NOT_BIJECTIVE);
   report.distortion = measure_distortion(tm, spm, CGAL::parameters::vertex_point_map(vpm));
-  return finish(OK);
+  return run.finish(OK);
 }
 
 // What `optimize()` of the optimizer models does: Newton steps from the certified map in `spm`
@@ -139,43 +155,31 @@ Optimization_report optimize_spherical_map(const TriangleMesh& tm, VertexIndexMa
                                            VertexSphereMap spm, const Energy& energy,
                                            const Optimizer_options& options, LinearSolver& solver, bool parallel)
 {
-  const auto begin = std::chrono::steady_clock::now();
-  Optimization_report report;
-  auto finish = [&](Error_code status) {
-    report.status = status;
-    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-    return report;
-  };
+  Optimizer_run run(options);
+  Optimization_report& report = run.report;
   Positions mesh;
   Distortion_problem problem;
-  if(!is_valid_energy(energy) || !make_mesh_problem(tm, vim, vpm, mesh, problem)) return finish(ERROR_INVALID_PARAMETER);
-  if(!certify_spherical_embedding(tm, spm).is_bijective) return finish(ERROR_NOT_BIJECTIVE);
+  if(!is_valid_energy(energy) || !make_mesh_problem(tm, vim, vpm, mesh, problem)) return run.finish(ERROR_INVALID_PARAMETER);
+  if(!certify_spherical_embedding(tm, spm).is_bijective) return run.finish(ERROR_NOT_BIJECTIVE);
   report.start_distortion = measure_distortion(tm, spm, CGAL::parameters::vertex_point_map(vpm));
   report.kept_start = true;
   Positions x = read_positions(tm, vim, spm);
   for(Eigen::Vector3d& p : x) p.normalize();
-
-  const Solver_options limits = stop_limits(options);
-  Stop_condition stop_condition(limits);
-  stop_condition.start();
-  Solver_report progress;
-  auto stop = [&] { return stop_condition(progress, report.energy); };
   Sphere_map_newton<LinearSolver> newton(problem, x.size(), solver, parallel);
-  const auto r = newton.run(energy, x, options.max_iterations, 0.1 * options.level_tolerance, stop);
+  const auto r = newton.run(energy, x, options.max_iterations, 0.1 * options.level_tolerance, [&run] { return run.stop(); });
   report.start_energy = r.start_energy;
   report.energy = r.energy;
   report.iterations = r.iterations;
-  report.cancelled = progress.cancelled;
   if(!(report.energy < std::numeric_limits<double>::infinity()))
-    return finish(r.solver_failed ? ERROR_LINEAR_SOLVER : ERROR_NOT_BIJECTIVE);
+    return run.finish(r.solver_failed ? ERROR_LINEAR_SOLVER : ERROR_NOT_BIJECTIVE);
   if(r.iterations == 0)  // nothing better found: the start as it was
   {
     report.distortion = report.start_distortion;
-    return finish(OK);
+    return run.finish(OK);
   }
-  if(!write_certified(tm, vim, x, spm)) return finish(ERROR_NOT_BIJECTIVE);
+  if(!write_certified(tm, vim, x, spm)) return run.finish(ERROR_NOT_BIJECTIVE);
   report.distortion = measure_distortion(tm, spm, CGAL::parameters::vertex_point_map(vpm));
-  return finish(OK);
+  return run.finish(OK);
 }
 
 // The members the optimizer models share: limits, linear solver, energy, optimize() and build()
