@@ -32,15 +32,17 @@ int main(int argc, char** argv)
             << " faces positive, degree " << result.certificate.degree << std::endl;
   if(!result.is_valid()) return EXIT_FAILURE;
 
-  // The nullspace map (Tutte weights), then the area-preserving optimizer on it
-  // (SMSP::Isometric_optimizer<>() balances angles and areas instead).
+  const SMSP::Distortion_measures nullspace = SMSP::measure_distortion(mesh, sphere);
+
+  // A map of low distortion: the area-preserving optimizer builds it coarse to fine, in place of
+  // the nullspace solve (SMSP::Isometric_optimizer<>() balances angles and areas instead).
   const SMSP::Parameterization_result low =
     SMSP::parameterize(mesh, sphere, SMSP::distortion_optimizer(SMSP::Area_preserving_optimizer<>()));
   const SMSP::Optimization_report& o = low.optimization;
   std::cout << file << " with the area-preserving optimizer: " << low.message << std::endl
-            << "  ln-area mean " << o.start_distortion.log_area.mean << " -> " << o.distortion.log_area.mean
-            << ", max " << o.start_distortion.log_area.max << " -> " << o.distortion.log_area.max << std::endl
-            << "  quasi-conformal mean " << o.start_distortion.quasi_conformal.mean << " -> "
+            << "  ln-area mean " << nullspace.log_area.mean << " (nullspace map) -> " << o.distortion.log_area.mean
+            << ", max " << nullspace.log_area.max << " -> " << o.distortion.log_area.max << std::endl
+            << "  quasi-conformal mean " << nullspace.quasi_conformal.mean << " -> "
             << o.distortion.quasi_conformal.mean << ", in " << o.seconds << " s" << std::endl;
   return low.is_valid() ? EXIT_SUCCESS : EXIT_FAILURE;
 }
