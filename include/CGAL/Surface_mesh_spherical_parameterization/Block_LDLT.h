@@ -48,9 +48,8 @@ namespace Surface_mesh_spherical_parameterization {
 ///
 /// Compiled with METIS (`CGAL_METIS_ENABLED`, which linking `CGAL::METIS_support` defines),
 /// block graphs of at least `nested_dissection_blocks()` blocks are ordered by METIS's nested
-/// dissection (`Eigen::MetisOrdering`) instead: on the Newton matrix of the 134,345-vertex
-/// `igea.off`, a factorization then takes 0.5 s on two threads (row by row, as before the
-/// supernodes: 1.3 s, and 5.1 s after AMD).
+/// dissection (`Eigen::MetisOrdering`) instead, whose factors of large mesh graphs have less
+/// fill (the manual's section on the solver gives the timings).
 class Block_LDLT
 {
 public:
@@ -113,9 +112,8 @@ public:
 
   /// the number of blocks from which a block graph is ordered by METIS's nested dissection
   /// instead of AMD, when compiled with METIS; 10,000 by default, to read or change. Nested
-  /// dissection takes about six times as long as AMD (horse's 48,485 blocks: 0.17 s against
-  /// 0.03 s) but its factors are cheaper (0.078 s against 0.122 s a factorization), so it pays
-  /// on the graphs that are factored often; below 10,000 blocks both factor alike.
+  /// dissection orders several times slower than AMD but its factors are cheaper, so it pays on
+  /// the large graphs that are factored often; on small graphs both factor alike.
   std::size_t& nested_dissection_blocks() { return m_nested_dissection_blocks; }
 
   /// true if the last ordering computed was METIS's nested dissection.
@@ -545,8 +543,8 @@ private:
     for(Index S = 0; S < ns; ++S)
       m_panel_start[S + 1] = m_panel_start[S] + 4 * Offset(width(S)) * Offset(width(S) + rows_below(S));
     // Zeroed by factorize(), so not copied. The panels grow by a sixteenth more than needed:
-    // freezing vertices often adds a little fill, and each regrowth wrote the whole storage
-    // once more (horse, Tutte weights: 3.3% of the CPU time).
+    // freezing vertices often adds a little fill, and each regrowth would write the whole
+    // storage once more.
     if(m_panel.size() < std::size_t(m_panel_start[ns]))
     {
       std::vector<double>().swap(m_panel);

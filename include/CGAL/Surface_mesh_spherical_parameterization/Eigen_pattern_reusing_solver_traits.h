@@ -29,8 +29,7 @@ namespace Surface_mesh_spherical_parameterization {
 /// The Newton steps of a level often factor matrices of one pattern in a row, with other
 /// values (the Levenberg-Marquardt shifts of a step, and steps with the same gauge and frozen
 /// vertices). Eigen's `compute()`, which `CGAL::Eigen_solver_traits` calls, orders every one
-/// anew: with `SimplicialLDLT` on the 345,929 unknowns of the input level of armadillo_loop1,
-/// the analysis takes 1.4 s and the numeric factorization 5.1 s. Patterns are compared entry
+/// anew, and on large meshes the analysis costs a fair part of a numeric factorization. Patterns are compared entry
 /// by entry, so a matrix of another pattern is always analyzed. Copies share the solver and
 /// its analysis, as copies of `CGAL::Eigen_solver_traits` do.
 ///

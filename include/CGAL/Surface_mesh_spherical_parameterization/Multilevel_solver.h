@@ -80,8 +80,7 @@ namespace Surface_mesh_spherical_parameterization {
 /// The initial positions in the vertex sphere map are not used.
 ///
 /// \tparam SparseLinearAlgebraTraits_d a model of `SparseLinearAlgebraWithFactorTraits_d` for
-///         the symmetric indefinite Newton systems (a few negative eigenvalues: 3 on the input
-///         level of armadillo_loop1 near its solution, by the signs of the LDLT pivots);
+///         the symmetric indefinite Newton systems (a few negative eigenvalues near a solution);
 ///         `%Default` is `Eigen_pattern_reusing_solver_traits<Block_LDLT>`, which skips the
 ///         symbolic analysis when a matrix has the pattern of the one before
 ///
@@ -126,8 +125,7 @@ public:
   /// the growth of a second hierarchy solved at the same time, on a second thread (default 3;
   /// 0 for none; none either where its levels are those of `growth()`). The levels of the two
   /// are different meshes, and where the Newton steps of one crawl, those of the other often do
-  /// not (armadillo_loop1 with Tutte weights: not converged in 1,200 s with growth 2, converged
-  /// in 62 s with growth 3).
+  /// not.
   /// Each solve counts its work (per level, its vertices times the factorizations, plus a
   /// thirtieth of them per trial step of a line search and per relaxation sweep) and stops
   /// once it has done more than the other needed to converge. The result is the converged
@@ -282,8 +280,8 @@ private:
   };
 
   // Work in race units (see second_growth()) on a level of `vertices` vertices: factorizations,
-  // trial steps and sweeps, weighted by their costs relative to a factorization (horse: a
-  // factorization of the input level about 0.3 s on one thread, a trial step or a sweep 10 ms).
+  // trial steps and sweeps, weighted by their costs relative to a factorization (a trial step
+  // or a sweep costs a few percent of one).
   void count_work(std::size_t vertices, double factorizations, double trials, double sweeps = 0)
   {
     if(!m_race) return;
@@ -462,8 +460,7 @@ private:
   // Newton steps until the residual is at most `tolerance` or Newton stops descending.
   // Guarded steps, which keep every face positive, find the way; near a solution they often
   // stop, blocked by thin faces that the linearized step turns over although the solution keeps
-  // them positive (bunny, authalic weights, level of 11,432 vertices, merit 1.9e-3: the step to
-  // merit 6.8e-5 turned 543 faces over at full length, 40 at an eighth). Where guarded steps
+  // them positive (the linearization is poor on thin faces). Where guarded steps
   // stop short, unguarded steps continue (unguarded_finish()). The order: Mobius steps until they
   // crawl, a finish; Mobius steps on until they stop, a finish; then plain steps from the same
   // start and a finish, keeping the lower residual. No kind of step converges on every level
@@ -583,9 +580,8 @@ private:
     fallback.options().tolerance = tolerance;
     fallback.options().max_seconds = m_options.max_seconds - stop.seconds();
     // A level below the input mesh is only a start for the next one, which often converges
-    // from an unconverged level; unbounded, relaxation took the time of the input mesh
-    // (armadillo_loop1, cotangent weights: 32,185 sweeps on the level of 331 vertices, 100,365
-    // on the level of 4,875).
+    // from an unconverged level; unbounded, relaxation on a coarse level can take the time of
+    // the input mesh.
     if(!finest) fallback.options().max_sweeps = (std::min)(fallback.options().max_sweeps, m_level_fallback_sweeps);
     const Solver_report f = internal::Solver_access::solve_system(fallback, s, x);
     count_work(s.n, double(f.newton_iterations), 0, double(f.sweeps));
@@ -614,8 +610,8 @@ private:
   One_thread* m_one_thread = nullptr;  // the racing copy's factorization on one thread
   // The residual at which a level below the input mesh is solved. Looser ends the crawl of
   // some coarse levels, but gives the next level a start farther from its solution; the steps
-  // of every level depend on it chaotically (see the manual's Implementation History). 1e-6
-  // is the one of those measured with which all 48 development pairs converge within 60 s.
+  // of every level depend on it chaotically (see the manual's Implementation History); 1e-6 is
+  // the value measured best there.
   double m_level_tolerance = 1e-6;
   std::size_t m_small_level = 5000;  // coarser levels fall back to relaxation when Newton stalls
   std::size_t m_level_fallback_sweeps = 20000;  // per fallback below the input mesh
@@ -623,7 +619,7 @@ private:
   std::size_t m_inverse_iterations = 0;
   bool m_unguarded = true;             // unguarded finishes in this run of solve_hierarchy()
   // Newton steps refreeze (see internal::Tangent_newton) on the input mesh only: on the levels
-  // below it they changed the paths, and horse with Tutte weights was no longer certified.
+  // below it, refreezing changes the paths that the coarse levels' starts depend on.
   bool m_refreeze = false;
   int m_crawl_steps = 3;               // Mobius steps crawl after 3 steps in a row that lower the residual by < 10%
   std::size_t m_unguarded_steps = 40;  // per unguarded finish

@@ -204,9 +204,8 @@ private:
       else if(near)
       {
         // Relaxation may converge to a valid solution through tangled states whose faces are
-        // too small for the residual to fix their orientation (horse, Tutte weights, level of
-        // 4,264 vertices: 247 faces not positive at residual 1e-9, still 17 at 3e-13, 48,000
-        // sweeps in 7.6 s). Unguarded Newton steps from such a state reach the solution in a
+        // too small for the residual to fix their orientation, for many thousands of sweeps.
+        // Unguarded Newton steps from such a state reach the solution in a
         // few steps; they are kept only if they end converged with every face positive (a
         // failed factorization ends the try, not the solve).
         internal::Positions y = x;

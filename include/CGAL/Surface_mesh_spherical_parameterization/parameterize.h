@@ -89,6 +89,157 @@ struct Parameterization_result
   bool is_valid() const { return status == OK; }
 };
 
+namespace internal {
+
+typedef std::chrono::steady_clock Pipeline_clock;
+
+inline double seconds_since(Pipeline_clock::time_point t)
+{
+  return std::chrono::duration<double>(Pipeline_clock::now() - t).count();
+}
+
+// The time limit of the whole run of parameterize().
+struct Run_budget
+{
+  Pipeline_clock::time_point begin = Pipeline_clock::now();
+  double max_seconds = std::numeric_limits<double>::infinity();
+  double remaining() const { return max_seconds - seconds_since(begin); }
+};
+
+inline Parameterization_result& finish(Parameterization_result& r, Error_code code, const std::string& message)
+{
+  r.status = code;
+  r.message = message;
+  return r;
+}
+
+// The weights of parameterize(): the user's, checked, or computed; into `wm`.
+template <typename TriangleMesh, typename VertexPointMap, typename EdgeWeightMap, typename NamedParameters>
+void pipeline_weights(const TriangleMesh& tm, VertexPointMap vpm, EdgeWeightMap wm, const NamedParameters& np,
+                      Parameterization_result& r)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, smsp_np::user_edge_weights_t>::value)
+  {
+    auto user = get_parameter(np, smsp_np::user_edge_weights);
+    r.weights = check_edge_weights(tm, user);
+    if(r.weights.status == OK)
+      for(auto e : edges(tm)) put(wm, e, get(user, e));
+  }
+  else
+  {
+    const Weight_type type = choose_parameter(get_parameter(np, smsp_np::weight_type), Weight_type::TUTTE);
+    r.weights = compute_edge_weights(tm, vpm, wm, type);
+  }
+}
+
+// The nullspace solve of parameterize(): the initializer if the solver uses one, the solve
+// within the budget, the certificate of its map. False if the initializer failed (`r` says why).
+template <typename TriangleMesh, typename VertexIndexMap, typename VertexPointMap, typename EdgeWeightMap,
+          typename VertexSphereMap, typename NamedParameters>
+bool solve_nullspace(TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm, EdgeWeightMap wm, VertexSphereMap spm,
+                     const NamedParameters& np, const Run_budget& budget, Parameterization_result& r)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  auto solver = choose_parameter(get_parameter(np, smsp_np::nonlinear_solver), Multilevel_solver<>());
+  if constexpr(uses_initial_embedding<decltype(solver)>::value)
+  {
+    const auto t = Pipeline_clock::now();
+    auto init = choose_parameter(get_parameter(np, smsp_np::initializer), Stereographic_initializer<>());
+    const Error_code init_status = init.initialize(tm, vim, vpm, wm, spm);
+    r.timings.initial = seconds_since(t);
+    if(init_status != OK)
+    {
+      finish(r, init_status, std::string(get_error_message(init_status)) + " (initial embedding)");
+      return false;
+    }
+  }
+  auto t = Pipeline_clock::now();
+  Solver_options& options = solver.options();
+  options.tolerance = choose_parameter(get_parameter(np, smsp_np::tolerance), options.tolerance);
+  options.max_sweeps = choose_parameter(get_parameter(np, internal_np::number_of_iterations), options.max_sweeps);
+  options.max_seconds = (std::min)(options.max_seconds, budget.remaining());
+  options.progress = choose_parameter(get_parameter(np, smsp_np::progress_callback), options.progress);
+  r.solver = solver.solve(tm, vim, wm, spm);
+  r.solved = true;
+  r.returned_map = Returned_map::NULLSPACE;
+  r.timings.solve = seconds_since(t);
+  t = Pipeline_clock::now();
+  r.certificate = certify_spherical_embedding(tm, spm);
+  r.timings.certify = seconds_since(t);
+  return true;
+}
+
+// The status and message of the solver's map; `note` says why it is not the optimizer's.
+inline Parameterization_result finish_solved(Parameterization_result& r, const std::string& note)
+{
+  const std::string state = "residual " + format_double(r.solver.residual) + ", certificate: "
+                            + r.certificate.verdict() + note;
+  if(r.solver.status != OK)
+    return finish(r, r.solver.status, std::string(get_error_message(r.solver.status))
+                                      + (r.solver.cancelled ? " (stopped by the time limit or the callback)" : "")
+                                      + "; " + state);
+  if(!r.certificate.is_bijective)
+    return finish(r, ERROR_NOT_BIJECTIVE, std::string(get_error_message(ERROR_NOT_BIJECTIVE)) + "; " + state
+                                          + (r.solver.min_alpha <= 0 ? "; degenerate solution (some alpha_i <= 0)" : ""));
+  return finish(r, OK, "certified bijective; " + state);
+}
+
+// parameterize() with a distortion optimizer: its build is the map; only if the build fails,
+// the nullspace solve, then optimize() from the solver's map.
+template <typename Optimizer, typename TriangleMesh, typename VertexIndexMap, typename VertexPointMap,
+          typename EdgeWeightMap, typename VertexSphereMap, typename NamedParameters>
+Parameterization_result build_or_solve(Optimizer optimizer, TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm,
+                                       EdgeWeightMap wm, VertexSphereMap spm, const NamedParameters& np,
+                                       const Run_budget& budget, Parameterization_result& r)
+{
+  const Optimizer_options own = optimizer.options();
+  bool stopped = false;  // the optimizer's progress callback said stop: no solve after it
+  if(own.progress)
+    optimizer.options().progress = [&stopped, &own](const Solver_progress& p) { return own.progress(p) || !(stopped = true); };
+  // Runs `operation` of the optimizer within what is left of both time limits.
+  auto run_optimizer = [&](auto operation) {
+    optimizer.options().max_seconds = (std::min)(own.max_seconds - r.timings.optimize, budget.remaining());
+    const auto t = Pipeline_clock::now();
+    r.optimization = operation();
+    r.timings.optimize += seconds_since(t);
+    if(!r.optimization.is_valid()) return false;
+    const auto c = Pipeline_clock::now();
+    r.certificate = certify_spherical_embedding(tm, spm);
+    r.timings.certify += seconds_since(c);
+    return r.certificate.is_bijective;
+  };
+  auto energy = [&r] {
+    return "energy " + format_double(r.optimization.energy) + ", certificate: " + r.certificate.verdict();
+  };
+  if(run_optimizer([&] { return optimizer.build(tm, vim, vpm, spm); }))
+  {
+    r.returned_map = Returned_map::OPTIMIZER_BUILD;
+    return finish(r, OK, "certified bijective; built by the distortion optimizer (no nullspace solve needed), " + energy());
+  }
+  const std::string build_failed = std::string("the optimizer's build failed: ")
+                                   + (r.optimization.is_valid() ? "its map is not certified" : get_error_message(r.optimization.status))
+                                   + (r.optimization.cancelled ? " (stopped by the time limit or the callback)" : "");
+  if(stopped || !(budget.remaining() > 0))
+    return finish(r, ERROR_NOT_CONVERGED, build_failed + "; no time left for the nullspace solve, no map");
+  if(!solve_nullspace(tm, vim, vpm, wm, spm, np, budget, r)) return r;
+  if(!r.certificate.is_bijective) return finish_solved(r, "; " + build_failed);
+  if(run_optimizer([&] { return optimizer.optimize(tm, vim, vpm, spm); }))
+  {
+    if(r.optimization.iterations == 0) return finish_solved(r, "; " + build_failed + "; the optimizer found no better map");
+    r.returned_map = Returned_map::OPTIMIZED_NULLSPACE;
+    return finish(r, OK, "certified bijective; the nullspace map optimized (" + build_failed + "), " + energy());
+  }
+  r.certificate = certify_spherical_embedding(tm, spm);  // the solver's map, untouched by a failed optimize()
+  return finish_solved(r, "; " + build_failed + "; not optimized: "
+                          + (r.optimization.is_valid() ? std::string("the optimized map is not certified")
+                                                       : std::string(get_error_message(r.optimization.status))));
+}
+
+} // namespace internal
+
 /// \ingroup PkgSphericalParameterizationMainFunction
 /// \brief maps a closed genus-0 triangle mesh onto the unit sphere by the nullspace method of
 /// Gotsman, Gu and Sheffer and certifies the result with exact predicates.
@@ -197,49 +348,25 @@ Parameterization_result parameterize(TriangleMesh& tm, VertexSphereMap spm,
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
-  using CGAL::parameters::is_default_parameter;
-  typedef typename boost::graph_traits<TriangleMesh>::edge_descriptor edge_descriptor;
-  typedef std::chrono::steady_clock Clock;
-  auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
-
-  const auto begin = Clock::now();
-  const double max_seconds = choose_parameter(get_parameter(np, internal_np::maximum_running_time),
-                                              std::numeric_limits<double>::infinity());
-  auto remaining_seconds = [&] { return max_seconds - since(begin); };
-
+  internal::Run_budget budget;
+  budget.max_seconds = choose_parameter(get_parameter(np, internal_np::maximum_running_time), budget.max_seconds);
   Parameterization_result r;
-  auto finish = [&r](Error_code code, const std::string& message) {
-    r.status = code;
-    r.message = message;
-    return r;
-  };
 
   auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
                               get_const_property_map(CGAL::vertex_point, tm));
   auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
 
-  auto t = Clock::now();
+  auto t = internal::Pipeline_clock::now();
   r.validation = validate_triangle_mesh(tm, CGAL::parameters::vertex_point_map(vpm));
-  r.timings.validate = since(t);
-  if(!r.validation.is_valid()) return finish(r.validation.status, r.validation.message);
+  r.timings.validate = internal::seconds_since(t);
+  if(!r.validation.is_valid()) return internal::finish(r, r.validation.status, r.validation.message);
 
-  t = Clock::now();
+  t = internal::Pipeline_clock::now();
   auto dynamic_weights = get(CGAL::dynamic_edge_property_t<double>(), tm);
   auto wm = choose_parameter(get_parameter(np, smsp_np::edge_weight_map), dynamic_weights);
-  if constexpr(!is_default_parameter<NamedParameters, smsp_np::user_edge_weights_t>::value)
-  {
-    auto user = get_parameter(np, smsp_np::user_edge_weights);
-    r.weights = check_edge_weights(tm, user);
-    if(r.weights.status == OK)
-      for(edge_descriptor e : edges(tm)) put(wm, e, get(user, e));
-  }
-  else
-  {
-    const Weight_type type = choose_parameter(get_parameter(np, smsp_np::weight_type), Weight_type::TUTTE);
-    r.weights = compute_edge_weights(tm, vpm, wm, type);
-  }
-  r.timings.weights = since(t);
-  if(r.weights.status != OK) return finish(r.weights.status, r.weights.message);
+  internal::pipeline_weights(tm, vpm, wm, np, r);
+  r.timings.weights = internal::seconds_since(t);
+  if(r.weights.status != OK) return internal::finish(r, r.weights.status, r.weights.message);
 
   const Method method = choose_parameter(get_parameter(np, smsp_np::method), Method::NULLSPACE);
   if(method != Method::NULLSPACE)
@@ -248,99 +375,13 @@ Parameterization_result parameterize(TriangleMesh& tm, VertexSphereMap spm,
     if(r.status == OK || r.status == ERROR_NOT_BIJECTIVE) r.returned_map = Returned_map::BASELINE;
     return r;
   }
-
-  // The nullspace solve: the solver's map in `spm`, certified.
-  auto solve = [&]() {
-    auto solver = choose_parameter(get_parameter(np, smsp_np::nonlinear_solver), Multilevel_solver<>());
-    if constexpr(internal::uses_initial_embedding<decltype(solver)>::value)
-    {
-      auto t = Clock::now();
-      auto init = choose_parameter(get_parameter(np, smsp_np::initializer), Stereographic_initializer<>());
-      const Error_code init_status = init.initialize(tm, vim, vpm, wm, spm);
-      r.timings.initial = since(t);
-      if(init_status != OK) return finish(init_status, std::string(get_error_message(init_status)) + " (initial embedding)");
-    }
-    auto t = Clock::now();
-    Solver_options& options = solver.options();
-    options.tolerance = choose_parameter(get_parameter(np, smsp_np::tolerance), options.tolerance);
-    options.max_sweeps = choose_parameter(get_parameter(np, internal_np::number_of_iterations), options.max_sweeps);
-    options.max_seconds = (std::min)(options.max_seconds, remaining_seconds());
-    options.progress = choose_parameter(get_parameter(np, smsp_np::progress_callback), options.progress);
-    r.solver = solver.solve(tm, vim, wm, spm);
-    r.solved = true;
-    r.returned_map = Returned_map::NULLSPACE;
-    r.timings.solve = since(t);
-    t = Clock::now();
-    r.certificate = certify_spherical_embedding(tm, spm);
-    r.timings.certify = since(t);
-    return r;
-  };
-  // The status and message of the solver's map; `note` says why it is not the optimizer's.
-  auto finish_solved = [&](const std::string& note) {
-    const std::string state = "residual " + internal::format_double(r.solver.residual) + ", certificate: "
-                              + r.certificate.verdict() + note;
-    if(r.solver.status != OK)
-      return finish(r.solver.status, std::string(get_error_message(r.solver.status))
-                                     + (r.solver.cancelled ? " (stopped by the time limit or the callback)" : "")
-                                     + "; " + state);
-    if(!r.certificate.is_bijective)
-      return finish(ERROR_NOT_BIJECTIVE, std::string(get_error_message(ERROR_NOT_BIJECTIVE)) + "; " + state
-                                         + (r.solver.min_alpha <= 0 ? "; degenerate solution (some alpha_i <= 0)" : ""));
-    return finish(OK, "certified bijective; " + state);
-  };
-
-  if constexpr(is_default_parameter<NamedParameters, smsp_np::distortion_optimizer_t>::value)
+  if constexpr(CGAL::parameters::is_default_parameter<NamedParameters, smsp_np::distortion_optimizer_t>::value)
   {
-    solve();
-    if(r.returned_map != Returned_map::NULLSPACE) return r;  // the initializer failed
-    return finish_solved("");
+    if(!internal::solve_nullspace(tm, vim, vpm, wm, spm, np, budget, r)) return r;
+    return internal::finish_solved(r, "");
   }
   else
-  {
-    auto optimizer = get_parameter(np, smsp_np::distortion_optimizer);
-    const Optimizer_options own = optimizer.options();
-    bool stopped = false;  // the optimizer's progress callback said stop: no solve after it
-    if(own.progress)
-      optimizer.options().progress = [&stopped, &own](const Solver_progress& p) { return own.progress(p) || !(stopped = true); };
-    // Runs `operation` of the optimizer within what is left of both time limits.
-    auto run_optimizer = [&](auto operation) {
-      optimizer.options().max_seconds = (std::min)(own.max_seconds - r.timings.optimize, remaining_seconds());
-      const auto t = Clock::now();
-      r.optimization = operation();
-      r.timings.optimize += since(t);
-      if(!r.optimization.is_valid()) return false;
-      const auto c = Clock::now();
-      r.certificate = certify_spherical_embedding(tm, spm);
-      r.timings.certify += since(c);
-      return r.certificate.is_bijective;
-    };
-    auto energy = [&r] {
-      return "energy " + internal::format_double(r.optimization.energy) + ", certificate: " + r.certificate.verdict();
-    };
-    if(run_optimizer([&] { return optimizer.build(tm, vim, vpm, spm); }))
-    {
-      r.returned_map = Returned_map::OPTIMIZER_BUILD;
-      return finish(OK, "certified bijective; built by the distortion optimizer (no nullspace solve needed), " + energy());
-    }
-    const std::string build_failed = std::string("the optimizer's build failed: ")
-                                     + (r.optimization.is_valid() ? "its map is not certified" : get_error_message(r.optimization.status))
-                                     + (r.optimization.cancelled ? " (stopped by the time limit or the callback)" : "");
-    if(stopped || !(remaining_seconds() > 0))
-      return finish(ERROR_NOT_CONVERGED, build_failed + "; no time left for the nullspace solve, no map");
-    solve();
-    if(r.returned_map != Returned_map::NULLSPACE) return r;  // the initializer failed
-    if(!r.certificate.is_bijective) return finish_solved("; " + build_failed);
-    if(run_optimizer([&] { return optimizer.optimize(tm, vim, vpm, spm); }))
-    {
-      if(r.optimization.iterations == 0) return finish_solved("; " + build_failed + "; the optimizer found no better map");
-      r.returned_map = Returned_map::OPTIMIZED_NULLSPACE;
-      return finish(OK, "certified bijective; the nullspace map optimized (" + build_failed + "), " + energy());
-    }
-    r.certificate = certify_spherical_embedding(tm, spm);  // the solver's map, untouched by a failed optimize()
-    return finish_solved("; " + build_failed + "; not optimized: "
-                         + (r.optimization.is_valid() ? std::string("the optimized map is not certified")
-                                                      : std::string(get_error_message(r.optimization.status))));
-  }
+    return internal::build_or_solve(get_parameter(np, smsp_np::distortion_optimizer), tm, vim, vpm, wm, spm, np, budget, r);
 }
 
 } // namespace Surface_mesh_spherical_parameterization

@@ -226,7 +226,7 @@ bool face_energy(const Energy& energy, const Eigen::Matrix<double, 3, 2>& J, dou
 }
 
 // The orientation of a face about the origin, from its edge vectors (the determinant of the
-// corners themselves loses the sign of thin faces, 1e-11 across on the horse's legs), exact
+// corners themselves loses the sign of thin faces on long protrusions), exact
 // where that is too small to be sure.
 inline bool is_positive_fast(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
 {

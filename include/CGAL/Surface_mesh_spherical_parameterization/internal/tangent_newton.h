@@ -37,8 +37,8 @@ public:
   // With `refreeze`, a shift whose steps all fail freezes the vertices of the faces that turn
   // over at step length 1/8 (not only at the shortest one) and is solved again with them
   // frozen, up to refreeze_rounds() times while that freezes more vertices, before the next
-  // shift: on armadillo_loop1's input mesh (Tutte weights) a step froze 649 vertices at once and
-  // the next steps converged, all but one unshifted (see the manual).
+  // shift: one step can freeze hundreds of vertices at once, after which the steps converge
+  // mostly unshifted (see the manual).
   explicit Tangent_newton(const LinearSolverTraits& solver, bool mobius_steps = false, bool refreeze = false)
     : m_solver(solver), m_mobius_steps(mobius_steps), m_refreeze(refreeze)
   {}
@@ -141,8 +141,7 @@ public:
   // Splits the step d (tangent vectors) into a Mobius boost, the field c - (c . x_i) x_i,
   // and the rest, by least squares together with a rotation w x x_i, which is a pure gauge and
   // dropped. Returns c. Why: away from a solution, the Newton step is often almost entirely
-  // such a boost and rotation, radians long (on armadillo's level of 1,557 vertices with Tutte
-  // weights, 99.99% of a step whose median length was 7.6); the linearized boost
+  // such a boost and rotation, radians long; the linearized boost
   // x_i + c - (c . x_i) x_i folds the sphere once |c| > 1, where the boost itself keeps every
   // small face positive.
   static Eigen::Vector3d split_boost(const Positions& x, const Positions& d, Positions& rest)
@@ -182,8 +181,8 @@ public:
   // cos(theta) = (P - q M) / (P + q M) and sin(theta) = 2 exp(-|c|) sin(theta0) / (P + q M),
   // whose denominator is at least 2 min(1, q). The smaller of P and M is taken as
   // sin^2(theta0) over the other, from the direction of x_i alone: near -c/|c|, where the map
-  // expands by up to exp(|c|), 1 + cos(theta0) itself would lose its leading digits. Trig
-  // functions here took 2.7 s of horse's 18 s of CPU time (see the manual).
+  // expands by up to exp(|c|), 1 + cos(theta0) itself would lose its leading digits. No trig
+  // functions: they were a visible share of the solve's time (see the manual).
   static void boost_trial(const Positions& x, const Eigen::Vector3d& c, const Positions& rest, double t,
                           Positions& trial)
   {
@@ -280,8 +279,7 @@ private:
   // boost_cap(), a quarter and a sixteenth of it, and none; the one with the lowest merit is
   // kept. The boost is searched apart from the rest because the residual depends on it only
   // weakly: near a solution, the Newton boost is often radians long while the rest of the step
-  // is short (bunny, Tutte weights, input mesh at merit 1e-6: boosts of 0.5 to 22), and taken
-  // together both are cut short.
+  // is short, and taken together both are cut short.
   bool line_search(const Spherical_system& s, Positions& x, double& res, Step_workspace& w, double t_min,
                    const Eigen::Vector3d& full_boost, double merit, bool keep_positive, double collapse)
   {
@@ -399,8 +397,7 @@ private:
   // unknown: there the diagonal is 1, the right-hand side 0 and the couplings explicit zeros,
   // so that the solution is 0 there and the same elsewhere. The pattern is then that of the
   // mesh whatever the gauge vertex b and the frozen vertices, and the linear solver analyzes
-  // it once per level (armadillo_loop1, Tutte weights: each freezing and unfreezing cost a new
-  // ordering, 1 s on the input mesh; each new b, 22 ms).
+  // it once per level instead of after every freezing, unfreezing or new b.
   static void assemble(const Spherical_system& s, const Positions& x, const std::vector<Eigen::Vector3d>& t1,
                        const std::vector<Eigen::Vector3d>& t2, const std::vector<long>& id1,
                        const std::vector<long>& id2, double shift, Matrix& A, Vector& B)
@@ -446,7 +443,7 @@ private:
 
   // The same for CGAL::Eigen_sparse_matrix, written directly into its compressed arrays: its
   // set_coef() collects triplets in a vector reserved for one entry per row, which grows by
-  // copies to the 1.4 million entries of a Newton matrix of horse, and is then sorted into the
+  // copies to the millions of entries of a large Newton matrix, and is then sorted into the
   // matrix through a transposed copy (and Eigen's insert() into reserved columns, then
   // makeCompressed(), copy each entry twice). Rows come in increasing order, so each entry goes
   // at the end of its column. Same matrix.
@@ -523,8 +520,8 @@ private:
   // The gauge leaves out the equations of a and the t1 equation of b. By the identity
   // sum_i x_i x (L x)_i = 0 they follow from the others at a solution, but elsewhere they
   // take up the torque of all the other residuals, and the pinned step does not lower them
-  // to first order: on igea's level of 12,185 vertices they held 99% of the merit and every
-  // step was refused. The step of the whole system (all 2n equations, the three rotations
+  // to first order, so that they can hold almost all of the merit and every step is refused.
+  // The step of the whole system (all 2n equations, the three rotations
   // as extra unknowns) is found from the pinned factorization with three more solves (a
   // bordered system), and its rotation part, which moves no face, is dropped.
   bool correct_gauge(const Spherical_system& s, const Positions& x, const std::vector<Eigen::Vector3d>& t1,
