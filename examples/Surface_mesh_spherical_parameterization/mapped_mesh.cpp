@@ -1,6 +1,7 @@
 #include "mapped_mesh.h"
 
 #include <CGAL/Surface_mesh_spherical_parameterization/Area_preserving_optimizer.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/Conformal_optimizer.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/IO/read_triangle_mesh.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Isometric_optimizer.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/parameterize.h>
@@ -19,6 +20,7 @@ SMSP::Error_code map_to_sphere(Mesh& mesh, Sphere_map sphere, const std::string&
   const auto np = SMSP::weight_type(weights, SMSP::method(m)).maximum_running_time(max_seconds);
   const SMSP::Parameterization_result r =
     optimize == "area" ? SMSP::parameterize(mesh, sphere, SMSP::distortion_optimizer(SMSP::Area_preserving_optimizer<>(), np))
+    : optimize == "conformal" ? SMSP::parameterize(mesh, sphere, SMSP::distortion_optimizer(SMSP::Conformal_optimizer<>(), np))
     : optimize == "isometric" ? SMSP::parameterize(mesh, sphere, SMSP::distortion_optimizer(SMSP::Isometric_optimizer<>(), np))
                               : SMSP::parameterize(mesh, sphere, np);
   message = r.message;

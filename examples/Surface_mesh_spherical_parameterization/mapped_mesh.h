@@ -25,7 +25,7 @@ struct Mapped_mesh
 
 inline bool optimizer_name_is_known(const std::string& name)
 {
-  return name == "none" || name == "area" || name == "isometric";
+  return name == "none" || name == "area" || name == "conformal" || name == "isometric";
 }
 
 // Maps `mesh` into `sphere` with `method` (nullspace, stereographic or two-hemispheres) and

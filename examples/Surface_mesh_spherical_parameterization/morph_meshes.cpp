@@ -28,7 +28,7 @@ int main(int argc, char** argv)
     ("level", po::value<std::size_t>(&level)->default_value(level), "icosphere level of the common resampling (at most 9)")
     ("landmarks", po::value<std::string>(&landmark_file),
      "pairs of vertex indices of A and B, one pair per line, at least 3 (default: the search)")
-    ("optimize", po::value<std::string>(&optimize)->default_value(optimize), "distortion optimizer: none, area or isometric")
+    ("optimize", po::value<std::string>(&optimize)->default_value(optimize), "distortion optimizer: none, area, conformal or isometric")
     ("panel-size", po::value<int>(&panel)->default_value(panel), "pixels per frame in the PNG strip");
   std::vector<std::string> files;
   po::variables_map vm;

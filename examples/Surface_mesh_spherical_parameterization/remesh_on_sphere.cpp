@@ -29,7 +29,7 @@ int main(int argc, char** argv)
   po::options_description options("remesh_on_sphere [options] IN OUT");
   options.add_options()("help,h", "this help")
     ("level", po::value<std::size_t>(&level)->default_value(level), "icosphere level: 10 * 4^level + 2 vertices")
-    ("optimize", po::value<std::string>(&optimize)->default_value(optimize), "distortion optimizer: none, area or isometric")
+    ("optimize", po::value<std::string>(&optimize)->default_value(optimize), "distortion optimizer: none, area, conformal or isometric")
     ("max-memory", po::value<double>(&memory_limit_mb)->default_value(memory_limit_mb, "3/4 of the RAM"),
      "memory limit in MB for the resampling, 0 for none");
   std::vector<std::string> files;

@@ -76,7 +76,7 @@ int main(int argc, char** argv)
   po::options_description options("sphere_uv [options] IN OUT.obj");
   options.add_options()("help,h", "this help")
     ("layout", po::value<std::string>(&layout_name)->default_value(layout_name), "cube (no uv triangle inverted) or equirectangular")
-    ("optimize", po::value<std::string>(&optimize)->default_value(optimize), "distortion optimizer: none, area or isometric");
+    ("optimize", po::value<std::string>(&optimize)->default_value(optimize), "distortion optimizer: none, area, conformal or isometric");
   std::vector<std::string> files;
   po::variables_map vm;
   std::string error;

@@ -26,7 +26,7 @@ int main(int argc, char** argv)
   po::options_description options("spherical_harmonics [options] IN");
   options.add_options()("help,h", "this help")
     ("degree", po::value<std::size_t>(&degree)->default_value(degree), "largest degree L: (L + 1)^2 harmonics")
-    ("optimize", po::value<std::string>(&optimize)->default_value(optimize), "distortion optimizer: none, area or isometric")
+    ("optimize", po::value<std::string>(&optimize)->default_value(optimize), "distortion optimizer: none, area, conformal or isometric")
     ("output", po::value<std::string>(&output), "the mesh rebuilt up to degree L");
   std::vector<std::string> files;
   po::variables_map vm;

@@ -245,6 +245,8 @@ SMSP::Parameterization_result solve(const Settings& settings, Mesh& mesh,
     if(settings.method != SMSP::Method::NULLSPACE || settings.optimize_name == "none") return SMSP::parameterize(mesh, spm, np);
     if(settings.optimize_name == "isometric")
       return SMSP::parameterize(mesh, spm, SMSP::distortion_optimizer(SMSP::Isometric_optimizer<>(optimizer_options), np));
+    if(settings.optimize_name == "conformal")
+      return SMSP::parameterize(mesh, spm, SMSP::distortion_optimizer(SMSP::Conformal_optimizer<>(optimizer_options), np));
     SMSP::Area_preserving_optimizer<> area(optimizer_options);
     area.conformal_weight() = settings.conformal_weight;
     return SMSP::parameterize(mesh, spm, SMSP::distortion_optimizer(area, np));
@@ -270,7 +272,10 @@ void print_result(const Settings& settings, const std::string& input, const Mesh
     std::cout << "optimizer (" << settings.optimize_name;
     if(settings.optimize_name == "area") std::cout << ", conformal weight " << settings.conformal_weight;
     std::cout << "): " << get_error_message(o.status) << ", "
-              << (o.kept_start ? "from the solver's map" : "built coarse to fine") << ", " << o.levels << " levels, "
+              << (o.kept_start                  ? "from the solver's map"
+                  : o.from_linear_conformal_map ? "built from the linear conformal map"
+                                                : "built coarse to fine")
+              << ", " << o.levels << " levels, "
               << o.level_iterations << " + " << o.iterations << " Newton steps, energy ";
     if(o.start_energy < HUGE_VAL) std::cout << o.start_energy << " -> ";
     std::cout << o.energy << (o.cancelled ? " (stopped by the time limit)" : "") << ", " << o.seconds << " s" << std::endl;
@@ -321,6 +326,7 @@ json result_json(const Mesh& mesh, const SMSP::Parameterization_result& r, const
   {
     const SMSP::Optimization_report& o = r.optimization;
     report["optimizer"] = {{"status", get_error_message(o.status)}, {"kept_start", o.kept_start},
+                           {"from_linear_conformal_map", o.from_linear_conformal_map},
                            {"levels", o.levels}, {"level_iterations", o.level_iterations},
                            {"iterations", o.iterations}, {"cancelled", o.cancelled}, {"seconds", o.seconds},
                            {"start_energy", o.start_energy < HUGE_VAL ? json(o.start_energy) : json(nullptr)},
@@ -449,8 +455,9 @@ std::string check_names(Settings& s)
 {
   if(!weight_type_from_name(s.weights_name, s.weights))
     return "unknown weights '" + s.weights_name + "' (tutte, cotangent, inverse-length, authalic)";
-  if(s.optimize_name != "area" && s.optimize_name != "isometric" && s.optimize_name != "none")
-    return "unknown optimization '" + s.optimize_name + "' (area, isometric, none)";
+  if(s.optimize_name != "area" && s.optimize_name != "conformal" && s.optimize_name != "isometric"
+     && s.optimize_name != "none")
+    return "unknown optimization '" + s.optimize_name + "' (area, conformal, isometric, none)";
   if(!(s.conformal_weight >= 0) || !std::isfinite(s.conformal_weight))
     return "the conformal weight must be finite and at least 0";
   if(s.solver_name != "multilevel" && s.solver_name != "relaxation-newton")
@@ -516,8 +523,8 @@ int run(int argc, char** argv)
     ("verify", po::bool_switch(&verify_mode), "certify SPHERE as an embedding of MESH (made by any program)")
     ("triangulate", po::bool_switch(&settings.triangulate), "split polygonal faces into triangles instead of rejecting them")
     ("optimize", po::value<std::string>(&settings.optimize_name)->default_value("area"),
-     "after the solve, lower the distortion, keeping the map certified: area (area preserving) | "
-     "isometric (symmetric Dirichlet: angles and areas) | none (the nullspace map)")
+     "lower the distortion, keeping the map certified: area (area preserving) | conformal (angle "
+     "preserving) | isometric (symmetric Dirichlet: angles and areas) | none (the nullspace map)")
     ("optimize-seconds", po::value<double>(&settings.optimize_seconds), "time limit for the optimization")
     ("conformal-weight", po::value<double>(&settings.conformal_weight)->default_value(settings.conformal_weight),
      "with --optimize area: the weight of the conformal term; larger keeps angles better and areas less well")

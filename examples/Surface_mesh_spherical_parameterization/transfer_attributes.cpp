@@ -25,7 +25,7 @@ int main(int argc, char** argv)
      "a table of numbers, one row per vertex of A (default: A's positions as colors)")
     ("landmarks", po::value<std::string>(&landmark_file),
      "pairs of vertex indices of A and B, one pair per line, at least 3 (default: the search)")
-    ("optimize", po::value<std::string>(&optimize)->default_value(optimize), "distortion optimizer: none, area or isometric");
+    ("optimize", po::value<std::string>(&optimize)->default_value(optimize), "distortion optimizer: none, area, conformal or isometric");
   std::vector<std::string> files;
   po::variables_map vm;
   std::string error;

@@ -12,6 +12,7 @@
 
 #include <CGAL/Surface_mesh_spherical_parameterization/Area_preserving_optimizer.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Block_LDLT.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/Conformal_optimizer.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Eigen_pattern_reusing_solver_traits.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Error_code.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/IO/Mesh_file_header.h>

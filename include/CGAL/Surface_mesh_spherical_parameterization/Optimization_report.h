@@ -72,6 +72,8 @@ struct Optimization_report
   double start_energy = std::numeric_limits<double>::infinity();  ///< the energy of the start (infinite if none was given)
   double energy = std::numeric_limits<double>::infinity();        ///< the energy of the result
   bool kept_start = false;  ///< the result descends from a given start (`optimize()`), not from a build
+  /// `build()` of `Conformal_optimizer` started from the linear conformal map, not coarse to fine
+  bool from_linear_conformal_map = false;
   bool cancelled = false;   ///< the time limit or the progress callback stopped the optimization
   double seconds = 0;       ///< time spent
   Distortion_measures start_distortion;  ///< the distortion of the start (if one was given)

@@ -10,15 +10,11 @@
 
 #include <CGAL/Surface_mesh_spherical_parameterization/Error_code.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/Spherical_system.h>
-#include <CGAL/Surface_mesh_spherical_parameterization/internal/planar_tutte.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/internal/stereographic_map.h>
 
 #include <CGAL/Default.h>
 #include <CGAL/Eigen_solver_traits.h>
 #include <Eigen/SparseCholesky>
-
-#include <algorithm>
-#include <cmath>
-#include <vector>
 
 namespace CGAL {
 namespace Surface_mesh_spherical_parameterization {
@@ -71,64 +67,15 @@ public:
   Error_code initialize(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm,
                         EdgeWeightMap wm, VertexSphereMap spm)
   {
-    typedef typename boost::property_traits<VertexSphereMap>::value_type Point;
     const internal::Spherical_system s = internal::make_spherical_system(tm, vim, wm);
 
-    std::size_t cut = 0;
-    double best = -1;
-    std::vector<Eigen::Vector3d> pos(s.n);
-    for(auto v : vertices(tm)) pos[get(vim, v)] = to_eigen(get(vpm, v));
-    for(std::size_t f = 0; f < s.faces.size(); ++f)
-    {
-      const auto& t = s.faces[f];
-      const double area = (pos[t[1]] - pos[t[0]]).cross(pos[t[2]] - pos[t[0]]).norm();
-      if(area > best) { best = area; cut = f; }
-    }
-
-    // Planar Tutte map: boundary = the cut face on the unit circle, counter-clockwise.
-    std::vector<char> fixed(s.n, 0);
-    std::vector<Eigen::Vector2d> uv(s.n, Eigen::Vector2d::Zero());
-    for(int k = 0; k < 3; ++k)
-    {
-      const double angle = 3.14159265358979323846 * (0.5 + 2. * k / 3.);
-      uv[s.faces[cut][k]] = Eigen::Vector2d(std::cos(angle), std::sin(angle));
-      fixed[s.faces[cut][k]] = 1;
-    }
-    if(!internal::planar_tutte(s, fixed, uv, m_linear_solver)) return ERROR_LINEAR_SOLVER;
-
-    // Scale so that the median interior vertex lands on the equator, and the cut face (on the
-    // unit circle) strictly in the northern hemisphere.
-    std::vector<double> radius;
-    for(std::size_t i = 0; i < s.n; ++i)
-      if(!fixed[i]) radius.push_back(uv[i].norm());
-    double scale = 2;
-    if(!radius.empty())
-    {
-      std::nth_element(radius.begin(), radius.begin() + radius.size() / 2, radius.end());
-      const double median = radius[radius.size() / 2];
-      if(median > 1e-9) scale = (std::max)(scale, 1. / median);  // a centre vertex has radius ~1e-16
-    }
-    internal::Positions x(s.n);
-    for(std::size_t i = 0; i < s.n; ++i)
-    {
-      const Eigen::Vector2d q = scale * uv[i];
-      const double r2 = q.squaredNorm();
-      x[i] = Eigen::Vector3d(2 * q[0], 2 * q[1], r2 - 1) / (1 + r2);
-      if(!x[i].allFinite()) return ERROR_LINEAR_SOLVER;
-    }
-    if(2 * internal::non_positive_faces(s, x) > s.faces.size())
-      for(auto& p : x) p[2] = -p[2];
+    internal::Positions x;
+    if(!internal::stereographic_map(s, internal::read_positions(tm, vim, vpm), m_linear_solver, x)) return ERROR_LINEAR_SOLVER;
     internal::write_positions(tm, vim, x, spm);
     return OK;
   }
 
 private:
-  template <typename P>
-  static Eigen::Vector3d to_eigen(const P& p)
-  {
-    return Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  }
-
   Linear_solver m_linear_solver;
 };
 

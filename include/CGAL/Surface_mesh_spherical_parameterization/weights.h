@@ -47,6 +47,10 @@ inline const char* weight_type_name(Weight_type w)
 
 namespace internal {
 
+// The default floor of compute_edge_weights(), relative to the mean positive weight: low enough
+// to leave every edge the theory allows as it is, high enough to keep the system well conditioned.
+constexpr double weight_floor_ratio = 1e-2;
+
 template <typename Point>
 double dot3(const Point& a, const Point& b, const Point& c, const Point& d)
 {
@@ -208,7 +212,7 @@ Weights_report check_edge_weights(const TriangleMesh& tm, EdgeWeightMap wm)
 ///         (degenerate geometry) or no weight is positive
 template <typename TriangleMesh, typename VertexPointMap, typename EdgeWeightMap, typename EdgeWeights>
 Weights_report compute_edge_weights(const TriangleMesh& tm, VertexPointMap vpm, EdgeWeightMap wm,
-                                    const EdgeWeights& weights, double floor_ratio = 1e-2)
+                                    const EdgeWeights& weights, double floor_ratio = internal::weight_floor_ratio)
 {
   Weights_report r;
   double sum = 0;
@@ -251,7 +255,7 @@ Weights_report compute_edge_weights(const TriangleMesh& tm, VertexPointMap vpm, 
 /// see the other overload for the policy on non-positive weights.
 template <typename TriangleMesh, typename VertexPointMap, typename EdgeWeightMap>
 Weights_report compute_edge_weights(const TriangleMesh& tm, VertexPointMap vpm, EdgeWeightMap wm,
-                                    Weight_type type, double floor_ratio = 1e-2)
+                                    Weight_type type, double floor_ratio = internal::weight_floor_ratio)
 {
   switch(type)
   {

@@ -66,6 +66,27 @@ struct Area_terms
   }
 };
 
+// The conformal distortion t / r = sigma_1 / sigma_2 + sigma_2 / sigma_1 (MIPS), plus
+// `area_weight` times (ln r)^2. MIPS alone does not see the Moebius transformations of the
+// sphere, which keep angles and move area anywhere: the area term chooses among them, and grows
+// slowly enough to leave the exponentially small areas a conformal map of a protrusion needs.
+struct Conformal_terms
+{
+  double area_weight = 1e-3;
+
+  Energy_terms operator()(double t, double d) const
+  {
+    const double ir = 1 / std::sqrt(d), ir3 = ir * ir * ir, ir5 = ir3 * ir * ir, u = std::log(d);
+    Energy_terms e;
+    e.f = t * ir + area_weight * u * u / 4;
+    e.ft = ir;
+    e.fd = -0.5 * t * ir3 + area_weight * u / (2 * d);
+    e.ftd = -0.5 * ir3;
+    e.fdd = 0.75 * t * ir5 + area_weight * (1 - u) / (2 * d * d);
+    return e;
+  }
+};
+
 // The mesh side of the energy: per face, the inverse of its edge matrix in a frame of its
 // plane, rescaled so that the mesh has the area of the unit sphere, and its weight. Every face
 // weighs the same: the distortion that matters is per face (an area-weighted energy leaves the

@@ -14,12 +14,14 @@
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/Stop_condition.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/coarse_to_fine_optimization.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/concurrency.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/internal/linear_conformal_map.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/verify.h>
 
 #include <CGAL/Default.h>
 
 #include <boost/property_map/property_map.hpp>
 
+#include <algorithm>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -29,9 +31,10 @@ namespace Surface_mesh_spherical_parameterization {
 namespace internal {
 
 // The energy of the levels of a build (see optimize_coarse_to_fine()): an area-preserving
-// optimizer's own, with its conformal weight; the default area energy for the isometric one.
+// optimizer's own, with its conformal weight; the default area energy for the others.
 inline const Area_terms& level_energy(const Area_terms& energy) { return energy; }
 inline Area_terms level_energy(const Symmetric_dirichlet_terms&) { return Area_terms(); }
+inline Area_terms level_energy(const Conformal_terms&) { return Area_terms(); }
 
 // A negative conformal weight makes the area energy unbounded below (slivers of any shear).
 inline bool is_valid_energy(const Area_terms& energy)
@@ -39,6 +42,10 @@ inline bool is_valid_energy(const Area_terms& energy)
   return energy.conformal >= 0 && energy.conformal < std::numeric_limits<double>::infinity();
 }
 inline bool is_valid_energy(const Symmetric_dirichlet_terms&) { return true; }
+inline bool is_valid_energy(const Conformal_terms& energy)
+{
+  return energy.area_weight > 0 && energy.area_weight < std::numeric_limits<double>::infinity();
+}
 
 // The positions of the input mesh in index order and the distortion problem of its faces;
 // false for a mesh with faces of no area.
@@ -69,6 +76,7 @@ public:
 
   bool stop() { return m_stop(m_progress, report.energy); }
   bool cancelled() const { return m_progress.cancelled; }
+  double seconds() { return m_stop.seconds(); }
 
   // The report with `status`, the time spent and whether the limits stopped the operation.
   Optimization_report finish(Error_code status)
@@ -146,25 +154,15 @@ Optimization_report build_spherical_map(const TriangleMesh& tm, VertexIndexMap v
   return run.finish(OK);
 }
 
-// What `optimize()` of the optimizer models does: Newton steps from the certified map in `spm`
-// (else ERROR_NOT_BIJECTIVE, untouched), every accepted iterate keeping every face positive; the
-// result is certified again before it is written.
+// Newton steps from the map `x` of the mesh problem `problem` (every accepted iterate keeping
+// every face positive), the result certified and written into `spm` (untouched on failure).
 template <typename LinearSolver, typename Energy, typename TriangleMesh, typename VertexIndexMap,
           typename VertexPointMap, typename VertexSphereMap>
-Optimization_report optimize_spherical_map(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm,
-                                           VertexSphereMap spm, const Energy& energy,
-                                           const Optimizer_options& options, LinearSolver& solver, bool parallel)
+Optimization_report descend(Optimizer_run& run, const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm,
+                            VertexSphereMap spm, const Distortion_problem& problem, const Energy& energy,
+                            const Optimizer_options& options, LinearSolver& solver, bool parallel, Positions& x)
 {
-  Optimizer_run run(options);
   Optimization_report& report = run.report;
-  Positions mesh;
-  Distortion_problem problem;
-  if(!is_valid_energy(energy) || !make_mesh_problem(tm, vim, vpm, mesh, problem)) return run.finish(ERROR_INVALID_PARAMETER);
-  if(!certify_spherical_embedding(tm, spm).is_bijective) return run.finish(ERROR_NOT_BIJECTIVE);
-  report.start_distortion = measure_distortion(tm, spm, CGAL::parameters::vertex_point_map(vpm));
-  report.kept_start = true;
-  Positions x = read_positions(tm, vim, spm);
-  for(Eigen::Vector3d& p : x) p.normalize();
   Sphere_map_newton<LinearSolver> newton(problem, x.size(), solver, parallel);
   const auto r = newton.run(energy, x, options.max_iterations, 0.1 * options.level_tolerance, [&run] { return run.stop(); });
   report.start_energy = r.start_energy;
@@ -172,7 +170,7 @@ Optimization_report optimize_spherical_map(const TriangleMesh& tm, VertexIndexMa
   report.iterations = r.iterations;
   if(!(report.energy < std::numeric_limits<double>::infinity()))
     return run.finish(r.solver_failed ? ERROR_LINEAR_SOLVER : ERROR_NOT_BIJECTIVE);
-  if(r.iterations == 0)  // nothing better found: the start as it was
+  if(r.iterations == 0 && report.kept_start)  // nothing better found: the start as it was
   {
     report.distortion = report.start_distortion;
     return run.finish(OK);
@@ -180,6 +178,49 @@ Optimization_report optimize_spherical_map(const TriangleMesh& tm, VertexIndexMa
   if(!write_certified(tm, vim, x, spm)) return run.finish(ERROR_NOT_BIJECTIVE);
   report.distortion = measure_distortion(tm, spm, CGAL::parameters::vertex_point_map(vpm));
   return run.finish(OK);
+}
+
+// What `optimize()` of the optimizer models does: Newton steps from the certified map in `spm`
+// (else ERROR_NOT_BIJECTIVE, untouched); the result is certified again before it is written.
+template <typename LinearSolver, typename Energy, typename TriangleMesh, typename VertexIndexMap,
+          typename VertexPointMap, typename VertexSphereMap>
+Optimization_report optimize_spherical_map(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm,
+                                           VertexSphereMap spm, const Energy& energy,
+                                           const Optimizer_options& options, LinearSolver& solver, bool parallel)
+{
+  Optimizer_run run(options);
+  Positions mesh;
+  Distortion_problem problem;
+  if(!is_valid_energy(energy) || !make_mesh_problem(tm, vim, vpm, mesh, problem)) return run.finish(ERROR_INVALID_PARAMETER);
+  if(!certify_spherical_embedding(tm, spm).is_bijective) return run.finish(ERROR_NOT_BIJECTIVE);
+  run.report.start_distortion = measure_distortion(tm, spm, CGAL::parameters::vertex_point_map(vpm));
+  run.report.kept_start = true;
+  Positions x = read_positions(tm, vim, spm);
+  for(Eigen::Vector3d& p : x) p.normalize();
+  return descend(run, tm, vim, vpm, spm, problem, energy, options, solver, parallel, x);
+}
+
+// What `build()` of Conformal_optimizer does: Newton steps from the linear conformal map
+// (linear_conformal_map()); where that map has a face that is not positive, the coarse-to-fine
+// build of build_spherical_map() with the conformal energy on the input mesh, in the time left.
+template <typename LinearSolver, typename TriangleMesh, typename VertexIndexMap, typename VertexPointMap,
+          typename VertexSphereMap>
+Optimization_report build_conformal_map(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm,
+                                        VertexSphereMap spm, const Conformal_terms& energy,
+                                        const Optimizer_options& options, LinearSolver& solver, bool parallel)
+{
+  Optimizer_run run(options);
+  Positions mesh, x;
+  Distortion_problem problem;
+  if(!is_valid_energy(energy) || !make_mesh_problem(tm, vim, vpm, mesh, problem)) return run.finish(ERROR_INVALID_PARAMETER);
+  if(linear_conformal_map(tm, vim, vpm, mesh, parallel, x))
+  {
+    run.report.from_linear_conformal_map = true;
+    return descend(run, tm, vim, vpm, spm, problem, energy, options, solver, parallel, x);
+  }
+  Optimizer_options rest = options;
+  rest.max_seconds = (std::max)(0., options.max_seconds - run.seconds());
+  return build_spherical_map(tm, vim, vpm, spm, energy, rest, solver, parallel);
 }
 
 // The members the optimizer models share: limits, linear solver, energy, optimize() and build()
