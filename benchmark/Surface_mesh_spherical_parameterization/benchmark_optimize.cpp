@@ -5,7 +5,7 @@
 // pipeline's time (read included) and its multiples of the floor and of `none`, which map it
 // returned, its Newton steps, the distortion, the certificate, and the peak memory so far.
 //
-//   benchmark_optimize [--modes area,isometric] [--max-seconds S] [--input-steps N] [--level-steps N]
+//   benchmark_optimize [--modes area,conformal,isometric] [--max-seconds S] [--input-steps N] [--level-steps N]
 //                      [--growth G] [--profile] [--shared DIR] [MESH ...]
 //
 // Without meshes: every .off of DIR (default ../shared/meshes, run from the repository root);
@@ -46,7 +46,7 @@ double peak_megabytes()
 
 std::string measures(const SMSP::Distortion_measures& d)
 {
-  return fixed(d.log_area.mean, 3) + " | " + fixed(d.log_area.max, 2) + " | " + fixed(d.quasi_conformal.mean, 2);
+  return fixed(d.log_area.mean, 3) + " | " + fixed(d.log_area.max, 2) + " | " + fixed(d.quasi_conformal.mean, 3);
 }
 
 const char* map_name(SMSP::Returned_map m)
@@ -119,9 +119,10 @@ void run(const std::string& file, const std::vector<std::string>& modes, double 
     if(schedule.level_steps > 0) options.max_level_iterations = schedule.level_steps;
     if(schedule.growth > 0) options.growth = schedule.growth;
     t = Clock::now();
-    const SMSP::Parameterization_result r = mode == "isometric"
-                                              ? pipeline(mesh, spm, SMSP::Isometric_optimizer<>(options), max_seconds)
-                                              : pipeline(mesh, spm, SMSP::Area_preserving_optimizer<>(options), max_seconds);
+    const SMSP::Parameterization_result r =
+      mode == "isometric"   ? pipeline(mesh, spm, SMSP::Isometric_optimizer<>(options), max_seconds)
+      : mode == "conformal" ? pipeline(mesh, spm, SMSP::Conformal_optimizer<>(options), max_seconds)
+                            : pipeline(mesh, spm, SMSP::Area_preserving_optimizer<>(options), max_seconds);
     const double seconds = read_seconds + since(t);
     const SMSP::Optimization_report& o = r.optimization;
     const bool optimized = r.is_valid() && r.returned_map != SMSP::Returned_map::NULLSPACE;
@@ -143,13 +144,13 @@ void run(const std::string& file, const std::vector<std::string>& modes, double 
 int main(int argc, char** argv)
 {
   keep_freed_memory();
-  std::string modes_list = "area,isometric", shared = "../shared/meshes";
+  std::string modes_list = "area,conformal,isometric", shared = "../shared/meshes";
   double max_seconds = 300;
   Schedule schedule;
   std::vector<std::string> files;
   po::options_description options("benchmark_optimize [options] [MESH ...]");
   options.add_options()("help,h", "print this help")(
-    "modes", po::value<std::string>(&modes_list), "optimizers to run: area, isometric (default both)")(
+    "modes", po::value<std::string>(&modes_list), "optimizers to run: area, conformal, isometric (default all three)")(
     "max-seconds", po::value<double>(&max_seconds), "time limit of each run of parameterize() (default 300)")(
     "input-steps", po::value<std::size_t>(&schedule.input_steps),
     "most Newton steps on the input mesh (default the optimizers' Optimizer_options::max_iterations)")(
@@ -171,7 +172,7 @@ int main(int argc, char** argv)
   std::stringstream list(modes_list);
   for(std::string m; std::getline(list, m, ',');)
   {
-    if(m != "area" && m != "isometric") { std::cerr << "benchmark_optimize: unknown mode " << m << std::endl; return 1; }
+    if(m != "area" && m != "conformal" && m != "isometric") { std::cerr << "benchmark_optimize: unknown mode " << m << std::endl; return 1; }
     modes.push_back(m);
   }
   if(files.empty())

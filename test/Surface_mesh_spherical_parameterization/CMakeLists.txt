@@ -202,7 +202,7 @@ if(TARGET benchmark_sphere)
   add_test(NAME benchmark_applications_smoke COMMAND benchmark_applications --queries 2000 --level 3 --degree 8 ${data}/dragknob.off)
   set_tests_properties(benchmark_applications_smoke PROPERTIES
                        PASS_REGULAR_EXPRESSION "dragknob.off \\| 318 \\| certified, area optimizer \\|.*\\| 6000 of 6000 \\|.*\n\\| dragknob.off \\| area optimizer \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| 0 \\|")
-  add_test(NAME benchmark_optimize_smoke COMMAND benchmark_optimize --modes area,isometric ${data}/dragknob.off)
+  add_test(NAME benchmark_optimize_smoke COMMAND benchmark_optimize --modes area,conformal,isometric ${data}/dragknob.off)
   set_tests_properties(benchmark_optimize_smoke PROPERTIES
                        PASS_REGULAR_EXPRESSION "dragknob.off \\| 161 \\|.*\\| isometric \\|.*\\| build \\|.*\\| certified \\|")
 endif()

@@ -205,9 +205,91 @@ static void check_projected_hessian()
   SMSP_CHECK(worst < 1e-6, "projected Hessian in closed form: relative difference " << worst);
 }
 
+// The conformal optimizer: an icosphere stays conformal, and so does its map to an ellipsoid
+// (where the radial projection is not); spot as conformal as Choi, Lam and Lui's fast spherical
+// conformal map (mean 1.13 by the same measure); a tube too long for a linear conformal map in
+// double precision is built coarse to fine; the limits; bad limits refused, the map untouched.
+static void check_conformal()
+{
+  const auto vim_of = [](const Mesh& m) { return get(CGAL::vertex_index, m); };
+  for(double stretch : {1., 2.})
+  {
+    Mesh m;
+    SMSP::make_icosphere(3, m);
+    auto radial = m.add_property_map<V, Point_3>("v:radial").first;
+    for(V v : vertices(m))
+    {
+      radial[v] = m.point(v);
+      m.point(v) = Point_3(stretch * m.point(v).x(), m.point(v).y(), m.point(v).z());
+    }
+    const SMSP::Distortion_measures projected = SMSP::measure_distortion(m, radial);
+    auto spm = m.add_property_map<V, Point_3>("v:s").first;
+    const SMSP::Optimization_report r = SMSP::Conformal_optimizer<>().build(m, vim_of(m), m.points(), spm);
+    const SMSP::Distortion_measures& d = r.distortion;
+    std::cout << "icosphere stretched " << stretch << ": quasi-conformal mean " << d.quasi_conformal.mean << " max "
+              << d.quasi_conformal.max << " (radial projection: " << projected.quasi_conformal.mean << ", "
+              << projected.quasi_conformal.max << "), ln-area mean " << d.log_area.mean << std::endl;
+    SMSP_CHECK(r.is_valid() && r.from_linear_conformal_map && SMSP::certify_spherical_embedding(m, spm).is_bijective,
+               "icosphere stretched " << stretch << ": certified, " << SMSP::get_error_message(r.status));
+    // The stretched faces' chord triangles on the sphere cannot all be similar to them: near 1.
+    SMSP_CHECK(d.quasi_conformal.mean < (stretch == 1 ? 1.01 : 1.08) && d.quasi_conformal.max < 1.15,
+               "icosphere stretched " << stretch << ": conformal");
+    if(stretch == 1)
+    {
+      const SMSP::Optimization_report kept = SMSP::Conformal_optimizer<>().optimize(m, vim_of(m), m.points(), radial);
+      SMSP_CHECK(kept.is_valid() && kept.distortion.quasi_conformal.max < 1.02 && kept.distortion.log_area.max < 1e-2,
+                 "icosphere: its own map stays put, quasi-conformal max " << kept.distortion.quasi_conformal.max);
+    }
+    else
+      SMSP_CHECK(projected.quasi_conformal.max > 1.5, "ellipsoid: the radial projection is not conformal");
+  }
+
+  Mesh m = read("data/spot.off");
+  auto spm = m.add_property_map<V, Point_3>("v:s", Point_3(0, 0, 0)).first;
+  const SMSP::Parameterization_result p = SMSP::parameterize(m, spm, SMSP::distortion_optimizer(SMSP::Conformal_optimizer<>()));
+  const SMSP::Distortion_measures& d = p.optimization.distortion;
+  std::cout << "spot, conformal: " << p.message << "; quasi-conformal mean " << d.quasi_conformal.mean << " max "
+            << d.quasi_conformal.max << ", ln-area mean " << d.log_area.mean << std::endl;
+  SMSP_CHECK(p.is_valid() && p.returned_map == SMSP::Returned_map::OPTIMIZER_BUILD && !p.solved
+               && p.optimization.from_linear_conformal_map && SMSP::certify_spherical_embedding(m, spm).is_bijective,
+             "spot, conformal: the optimizer's build, certified: " << p.message);
+  SMSP_CHECK(d.quasi_conformal.mean <= 1.05 * 1.13, "spot, conformal: mean quasi-conformal ratio within 5 % of Choi's");
+
+  // Bad limits are refused by every optimizer, the map untouched; no time: no build, the
+  // start kept.
+  const std::vector<Point_3> start = map_points(m, spm);
+  for(int k = 0; k < 3; ++k)
+  {
+    SMSP::Optimizer_options bad;
+    (k == 0 ? bad.growth : k == 1 ? bad.level_tolerance : bad.max_seconds) = k == 0 ? 0.5 : k == 1 ? std::nan("") : -1;
+    const SMSP::Error_code status[3] = {
+      SMSP::Conformal_optimizer<>(bad).build(m, vim_of(m), m.points(), spm).status,
+      SMSP::Area_preserving_optimizer<>(bad).optimize(m, vim_of(m), m.points(), spm).status,
+      SMSP::Isometric_optimizer<>(bad).build(m, vim_of(m), m.points(), spm).status};
+    SMSP_CHECK(std::count(status, status + 3, SMSP::ERROR_INVALID_PARAMETER) == 3 && map_points(m, spm) == start,
+               "bad limit " << k << " refused, the map untouched");
+  }
+  SMSP::Optimizer_options no_time;
+  no_time.max_seconds = 0;
+  const SMSP::Optimization_report stopped = SMSP::Conformal_optimizer<>(no_time).build(m, vim_of(m), m.points(), spm);
+  const SMSP::Optimization_report kept = SMSP::Conformal_optimizer<>(no_time).optimize(m, vim_of(m), m.points(), spm);
+  SMSP_CHECK(stopped.status == SMSP::ERROR_NOT_CONVERGED && kept.is_valid() && kept.cancelled && map_points(m, spm) == start,
+             "conformal, no time: no build, the start kept");
+
+  // The stereographic map of this tube would need areas of exp(-2 pi 10): built coarse to fine.
+  Mesh tube = capped_tube(12, 120);
+  auto tube_map = tube.add_property_map<V, Point_3>("v:s").first;
+  const SMSP::Optimization_report t = SMSP::Conformal_optimizer<>().build(tube, vim_of(tube), tube.points(), tube_map);
+  std::cout << "tube, conformal: " << SMSP::get_error_message(t.status) << ", from the linear conformal map "
+            << t.from_linear_conformal_map << ", quasi-conformal mean " << t.distortion.quasi_conformal.mean
+            << ", ln-area max " << t.distortion.log_area.max << std::endl;
+  SMSP_CHECK(t.is_valid() && SMSP::certify_spherical_embedding(tube, tube_map).is_bijective, "tube, conformal: certified");
+}
+
 int main()
 {
   check_projected_hessian();
+  check_conformal();
   const char* meshes[] = {"data/dragknob.off", "data/spot.off"};
   for(const char* file : meshes)
   {

@@ -61,8 +61,10 @@ struct Optimization_report
   /// optimizer's energy, than a given start); `ERROR_NOT_BIJECTIVE` if the given start was not
   /// certified or the build's map could not be certified (the map is then untouched);
   /// `ERROR_NOT_CONVERGED` if a build was stopped before it reached the input mesh; `ERROR_INVALID_PARAMETER` for a mesh that is not
-  /// a closed genus-0 triangle mesh with faces of positive area, or a negative or infinite
-  /// conformal weight (the map is then untouched); `ERROR_LINEAR_SOLVER` if no
+  /// a closed genus-0 triangle mesh with faces of positive area, a negative or infinite
+  /// conformal weight, or limits out of range (a negative or not finite `level_tolerance`,
+  /// `growth` below 1 or not finite, a negative or NaN `max_seconds` or `progress_interval`;
+  /// the map is then untouched); `ERROR_LINEAR_SOLVER` if no
   /// step could be solved
   Error_code status = ERROR_NOT_CONVERGED;
   std::size_t iterations = 0;        ///< Newton steps accepted on the input mesh

@@ -22,6 +22,7 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Dynamic_property_map.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <limits>
@@ -201,7 +202,7 @@ Parameterization_result build_or_solve(Optimizer optimizer, TriangleMesh& tm, Ve
     optimizer.options().progress = [&stopped, &own](const Solver_progress& p) { return own.progress(p) || !(stopped = true); };
   // Runs `operation` of the optimizer within what is left of both time limits.
   auto run_optimizer = [&](auto operation) {
-    optimizer.options().max_seconds = (std::min)(own.max_seconds - r.timings.optimize, budget.remaining());
+    optimizer.options().max_seconds = (std::max)(0., (std::min)(own.max_seconds - r.timings.optimize, budget.remaining()));
     const auto t = Pipeline_clock::now();
     r.optimization = operation();
     r.timings.optimize += seconds_since(t);

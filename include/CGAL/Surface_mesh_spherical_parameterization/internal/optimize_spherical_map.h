@@ -47,12 +47,21 @@ inline bool is_valid_energy(const Conformal_terms& energy)
   return energy.area_weight > 0 && energy.area_weight < std::numeric_limits<double>::infinity();
 }
 
-// The positions of the input mesh in index order and the distortion problem of its faces;
-// false for a mesh with faces of no area.
-template <typename TriangleMesh, typename VertexIndexMap, typename VertexPointMap>
-bool make_mesh_problem(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm, Positions& mesh,
-                       Distortion_problem& problem)
+// Limits an optimizer can honour: tolerances that are numbers, levels that grow.
+inline bool is_valid_options(const Optimizer_options& o)
 {
+  const double infinity = std::numeric_limits<double>::infinity();
+  return o.level_tolerance >= 0 && o.level_tolerance < infinity && o.growth >= 1 && o.growth < infinity
+         && o.max_seconds >= 0 && o.progress_interval >= 0;
+}
+
+// The positions of the input mesh in index order and the distortion problem of its faces;
+// false for invalid parameters or a mesh with faces of no area.
+template <typename Energy, typename TriangleMesh, typename VertexIndexMap, typename VertexPointMap>
+bool make_mesh_problem(const Energy& energy, const Optimizer_options& options, const TriangleMesh& tm,
+                       VertexIndexMap vim, VertexPointMap vpm, Positions& mesh, Distortion_problem& problem)
+{
+  if(!is_valid_energy(energy) || !is_valid_options(options)) return false;
   mesh = read_positions(tm, vim, vpm);
   std::vector<std::array<std::size_t, 3>> faces;
   for(auto f : CGAL::faces(tm))
@@ -132,7 +141,7 @@ Optimization_report build_spherical_map(const TriangleMesh& tm, VertexIndexMap v
   Optimization_report& report = run.report;
   Positions mesh, x;
   Distortion_problem problem;
-  if(!is_valid_energy(energy) || !make_mesh_problem(tm, vim, vpm, mesh, problem)) return run.finish(ERROR_INVALID_PARAMETER);
+  if(!make_mesh_problem(energy, options, tm, vim, vpm, mesh, problem)) return run.finish(ERROR_INVALID_PARAMETER);
   Coarse_to_fine_counts counts;
   const bool built = optimize_coarse_to_fine(
     counterclockwise_rings(tm, vim, boost::static_property_map<double>(1.)), mesh, energy, level_energy(energy), options.growth,
@@ -191,7 +200,7 @@ Optimization_report optimize_spherical_map(const TriangleMesh& tm, VertexIndexMa
   Optimizer_run run(options);
   Positions mesh;
   Distortion_problem problem;
-  if(!is_valid_energy(energy) || !make_mesh_problem(tm, vim, vpm, mesh, problem)) return run.finish(ERROR_INVALID_PARAMETER);
+  if(!make_mesh_problem(energy, options, tm, vim, vpm, mesh, problem)) return run.finish(ERROR_INVALID_PARAMETER);
   if(!certify_spherical_embedding(tm, spm).is_bijective) return run.finish(ERROR_NOT_BIJECTIVE);
   run.report.start_distortion = measure_distortion(tm, spm, CGAL::parameters::vertex_point_map(vpm));
   run.report.kept_start = true;
@@ -212,7 +221,8 @@ Optimization_report build_conformal_map(const TriangleMesh& tm, VertexIndexMap v
   Optimizer_run run(options);
   Positions mesh, x;
   Distortion_problem problem;
-  if(!is_valid_energy(energy) || !make_mesh_problem(tm, vim, vpm, mesh, problem)) return run.finish(ERROR_INVALID_PARAMETER);
+  if(!make_mesh_problem(energy, options, tm, vim, vpm, mesh, problem)) return run.finish(ERROR_INVALID_PARAMETER);
+  if(run.stop()) return run.finish(ERROR_NOT_CONVERGED);
   if(linear_conformal_map(tm, vim, vpm, mesh, parallel, x))
   {
     run.report.from_linear_conformal_map = true;
