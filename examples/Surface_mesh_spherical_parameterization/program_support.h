@@ -72,6 +72,14 @@ inline std::string fixed(double x, int digits)
   return buffer;
 }
 
+// x as a user would type it (0.03, not 0.029999999999999999): for option defaults in --help.
+inline std::string as_typed(double x)
+{
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.15g", x);
+  return buffer;
+}
+
 // The default memory limit, three quarters of the physical memory, leaves room for the rest of
 // the machine; 0 if unknown.
 inline double default_memory_limit_mb()

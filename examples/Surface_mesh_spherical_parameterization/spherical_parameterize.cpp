@@ -190,8 +190,11 @@ public:
     std::ostringstream line;
     line << "  " << m_settings.progress_label << stage << ": ";
     if(p.level_vertices > 0) line << "level of " << p.level_vertices << " vertices, ";
-    line << p.sweeps << " sweeps, " << p.newton_iterations << " Newton steps, residual " << p.residual << ", "
-         << std::fixed << std::setprecision(1) << p.seconds << " s";
+    if(p.energy < HUGE_VAL)  // an optimizer: its Newton steps on the level and their energy
+      line << p.newton_iterations << " Newton steps, energy " << p.energy << ", ";
+    else if(p.level_vertices == 0 || p.newton_iterations + p.sweeps > 0)
+      line << p.sweeps << " sweeps, " << p.newton_iterations << " Newton steps, residual " << p.residual << ", ";
+    line << std::fixed << std::setprecision(1) << p.seconds << " s";
     if(m_terminal) std::cerr << "\r\033[K" << line.str() << std::flush;
     else std::cerr << line.str() << std::endl;
     m_shown = true;
@@ -526,7 +529,9 @@ int run(int argc, char** argv)
      "lower the distortion, keeping the map certified: area (area preserving) | conformal (angle "
      "preserving) | isometric (symmetric Dirichlet: angles and areas) | none (the nullspace map)")
     ("optimize-seconds", po::value<double>(&settings.optimize_seconds), "time limit for the optimization")
-    ("conformal-weight", po::value<double>(&settings.conformal_weight)->default_value(settings.conformal_weight),
+    ("conformal-weight",
+     po::value<double>(&settings.conformal_weight)
+       ->default_value(settings.conformal_weight, as_typed(settings.conformal_weight)),
      "with --optimize area: the weight of the conformal term; larger keeps angles better and areas less well")
     ("max-seconds", po::value<double>(&settings.max_seconds), "time limit for the whole run (build, solve, optimization)")
     ("max-memory", po::value<double>(&memory_limit_mb)->default_value(default_memory_limit_mb(), "3/4 of the RAM"),

@@ -16,6 +16,7 @@ then `optimize()` from the solver's map.
 constructible.
 
 \cgalHasModel `CGAL::Surface_mesh_spherical_parameterization::Area_preserving_optimizer`
+\cgalHasModel `CGAL::Surface_mesh_spherical_parameterization::Conformal_optimizer`
 \cgalHasModel `CGAL::Surface_mesh_spherical_parameterization::Isometric_optimizer`
 
 \sa `SphericalNonlinearSolver`, `measure_distortion()`

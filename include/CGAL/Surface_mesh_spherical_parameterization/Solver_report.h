@@ -26,7 +26,9 @@ struct Solver_progress
   std::size_t newton_iterations = 0;  ///< Newton steps accepted so far
   double residual = 0;                ///< current max norm of the 4n equations
   double seconds = 0;                 ///< time spent so far
-  std::size_t level_vertices = 0;     ///< vertices of the level being solved (`Multilevel_solver`; 0 otherwise)
+  std::size_t level_vertices = 0;     ///< vertices of the level being solved or optimized (0: not a multilevel solve)
+  /// the energy of the level being optimized (a `SphericalMapOptimizer`; infinite otherwise)
+  double energy = std::numeric_limits<double>::infinity();
 };
 
 /// \ingroup PkgSphericalParameterizationSolvers

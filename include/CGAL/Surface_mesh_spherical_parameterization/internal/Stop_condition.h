@@ -38,7 +38,7 @@ public:
   void set_abort(std::function<bool()> abort) { m_abort = std::move(abort); }
 
   // true if the solve must stop now; sets `r.cancelled`.
-  bool operator()(Solver_report& r, double residual)
+  bool operator()(Solver_report& r, double residual, double energy = std::numeric_limits<double>::infinity())
   {
     if(r.cancelled) return true;
     if(m_abort && m_abort()) return r.cancelled = true;
@@ -47,7 +47,7 @@ public:
     if(m_options.progress && now - m_last_progress >= m_options.progress_interval)
     {
       m_last_progress = now;
-      const Solver_progress p{r.sweeps, r.newton_iterations, residual, now, m_level_vertices};
+      const Solver_progress p{r.sweeps, r.newton_iterations, residual, now, m_level_vertices, energy};
       if(!m_options.progress(p)) return r.cancelled = true;
     }
     return false;

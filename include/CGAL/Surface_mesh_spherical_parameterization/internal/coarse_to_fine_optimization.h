@@ -48,7 +48,8 @@ inline std::vector<double> level_face_areas(const Spherical_system& s, const std
 // the map of each level is optimized while the level is coarse, so that long protrusions are
 // never squeezed (the nullspace map of a tube shrinks exponentially with its length). A level
 // whose coarse triangles have no area in 3D (points of the input on a line) is not optimized.
-// Returns false if the build stopped before the input mesh (`stop()`); x then holds no map.
+// Returns false if the build stopped before the input mesh (`stop(level vertices, steps,
+// energy)`, asked between the levels and the Newton steps); x then holds no map.
 // With `parallel`, the Newton steps loop over the faces on two threads (Sphere_map_newton).
 template <typename LinearSolver, typename Energy, typename Stop>
 bool optimize_coarse_to_fine(std::vector<Collapse_hierarchy::Ring> rings, const Positions& mesh,
@@ -85,7 +86,7 @@ bool optimize_coarse_to_fine(std::vector<Collapse_hierarchy::Ring> rings, const 
   const std::size_t rounds = hierarchy.number_of_rounds();
   for(std::size_t k = rounds + 1; k-- > 0;)
   {
-    if(stop()) return false;
+    if(stop(s.n, 0, std::numeric_limits<double>::infinity())) return false;
     const auto level_start = std::chrono::steady_clock::now();
     std::pair<std::size_t, std::size_t> records(0, 0);
     if(k < rounds)
@@ -123,16 +124,17 @@ bool optimize_coarse_to_fine(std::vector<Collapse_hierarchy::Ring> rings, const 
     std::vector<std::size_t> inserted;
     for(std::size_t rec = records.first; rec < records.second; ++rec)
       inserted.push_back(level_index[hierarchy.removed_vertex(rec)]);
+    auto level_stop = [&stop, &s](std::size_t steps, double e) { return stop(s.n, steps, e); };
     Newton_result r;
     if(finest)
     {
       newton.local_sweeps(energy, xl, inserted, 2);
-      r = newton.run(energy, xl, max_iterations, relative_tolerance, stop);
+      r = newton.run(energy, xl, max_iterations, relative_tolerance, level_stop);
     }
     else
       newton.local_sweeps(level_energy, xl, inserted, 2);
     if(!finest && double(s.n) >= growth * double(solved))
-      r = newton.run(level_energy, xl, level_iterations, level_tolerance, stop);
+      r = newton.run(level_energy, xl, level_iterations, level_tolerance, level_stop);
     Optimization_level_report level;
     level.vertices = s.n;
     if(finest || double(s.n) >= growth * double(solved))

@@ -83,7 +83,13 @@ public:
     m_stop.start();
   }
 
-  bool stop() { return m_stop(m_progress, report.energy); }
+  // Whether to stop, on a level of `level_vertices` after `steps` Newton steps there.
+  bool stop(std::size_t level_vertices, std::size_t steps, double energy)
+  {
+    m_progress.newton_iterations = steps;
+    m_stop.set_level_vertices(level_vertices);
+    return m_stop(m_progress, 0., energy);
+  }
   bool cancelled() const { return m_progress.cancelled; }
   double seconds() { return m_stop.seconds(); }
 
@@ -146,7 +152,7 @@ Optimization_report build_spherical_map(const TriangleMesh& tm, VertexIndexMap v
   const bool built = optimize_coarse_to_fine(
     counterclockwise_rings(tm, vim, boost::static_property_map<double>(1.)), mesh, energy, level_energy(energy), options.growth,
     options.max_level_iterations, options.max_iterations, 0.1 * options.level_tolerance, options.level_tolerance,
-    solver, parallel, x, counts, [&run] { return run.stop(); });
+    solver, parallel, x, counts, [&run](std::size_t n, std::size_t steps, double e) { return run.stop(n, steps, e); });
   report.iterations = counts.iterations;
   report.level_iterations = counts.level_iterations;
   report.levels = counts.levels;
@@ -173,7 +179,9 @@ Optimization_report descend(Optimizer_run& run, const TriangleMesh& tm, VertexIn
 {
   Optimization_report& report = run.report;
   Sphere_map_newton<LinearSolver> newton(problem, x.size(), solver, parallel);
-  const auto r = newton.run(energy, x, options.max_iterations, 0.1 * options.level_tolerance, [&run] { return run.stop(); });
+  const std::size_t n = x.size();
+  const auto r = newton.run(energy, x, options.max_iterations, 0.1 * options.level_tolerance,
+                            [&run, n](std::size_t steps, double e) { return run.stop(n, steps, e); });
   report.start_energy = r.start_energy;
   report.energy = r.energy;
   report.iterations = r.iterations;
@@ -222,7 +230,7 @@ Optimization_report build_conformal_map(const TriangleMesh& tm, VertexIndexMap v
   Positions mesh, x;
   Distortion_problem problem;
   if(!make_mesh_problem(energy, options, tm, vim, vpm, mesh, problem)) return run.finish(ERROR_INVALID_PARAMETER);
-  if(run.stop()) return run.finish(ERROR_NOT_CONVERGED);
+  if(run.stop(mesh.size(), 0, std::numeric_limits<double>::infinity())) return run.finish(ERROR_NOT_CONVERGED);
   if(linear_conformal_map(tm, vim, vpm, mesh, parallel, x))
   {
     run.report.from_linear_conformal_map = true;

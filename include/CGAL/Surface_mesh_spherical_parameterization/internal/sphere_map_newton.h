@@ -54,7 +54,7 @@ public:
   }
 
   // Steps until three in a row each lower the energy by at most `relative_tolerance` of it, none
-  // is found, `max_iterations` were taken or `stop()` says so.
+  // is found, `max_iterations` were taken or `stop(steps, energy)` says so.
   template <typename Energy, typename Stop>
   Result run(const Energy& energy, Positions& x, std::size_t max_iterations, double relative_tolerance, Stop stop)
   {
@@ -62,7 +62,7 @@ public:
     r.start_energy = r.energy = total_energy(m_p, energy, x, m_parallel);
     if(!std::isfinite(r.energy)) return r;
     int slow = 0;
-    while(r.iterations < max_iterations && !stop())
+    while(r.iterations < max_iterations && !stop(r.iterations, r.energy))
     {
       const double before = r.energy;
       if(!step(energy, x, r.energy, r.solver_failed)) break;
