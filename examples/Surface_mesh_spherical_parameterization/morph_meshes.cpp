@@ -39,6 +39,13 @@ int main(int argc, char** argv)
     std::cerr << (error.empty() ? "" : error + "\n") << options;
     return vm.count("help") ? EXIT_SUCCESS : EXIT_FAILURE;
   }
+  // The output directory made, and its files checked, before the meshes are mapped.
+  const std::string strip_file = files[2] + "/frames.png";
+  if(!make_output_directory(files[2], error) || !check_writable(strip_file, error))
+  {
+    std::cerr << error << std::endl;
+    return EXIT_FAILURE;
+  }
   Mapped_mesh a, b;
   SMSP::Sphere_rotation rotation;
   if(!read_and_map(files[0], optimize, a, error) || !read_and_map(files[1], optimize, b, error)
@@ -132,15 +139,17 @@ int main(int argc, char** argv)
     rasterize(scene, strip, int(i), panel);
     char name[32];
     std::snprintf(name, sizeof(name), "/frame_%03zu.off", i);
-    if(!CGAL::IO::write_polygon_mesh(files[2] + name, frame, CGAL::parameters::stream_precision(17)))
+    if(!write_replacing(files[2] + name, [&](const std::string& file) {
+         return CGAL::IO::write_polygon_mesh(file, frame, CGAL::parameters::stream_precision(17));
+       }))
     {
-      std::cerr << files[2] << name << ": cannot write the file (does the directory exist?)" << std::endl;
+      std::cerr << files[2] << name << ": cannot write the file" << std::endl;
       return EXIT_FAILURE;
     }
   }
-  if(!write_png(files[2] + "/frames.png", strip))
+  if(!write_replacing(strip_file, [&](const std::string& file) { return write_png(file, strip); }))
   {
-    std::cerr << files[2] << "/frames.png: cannot write the file" << std::endl;
+    std::cerr << strip_file << ": cannot write the file" << std::endl;
     return EXIT_FAILURE;
   }
   std::cout << "wrote " << frames << " frames of " << on_a.number_of_vertices() << " vertices and " << files[2]

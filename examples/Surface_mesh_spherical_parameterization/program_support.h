@@ -11,7 +11,10 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
+#include <fstream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #ifdef __GLIBC__
@@ -78,6 +81,48 @@ inline std::string as_typed(double x)
   char buffer[64];
   std::snprintf(buffer, sizeof(buffer), "%.15g", x);
   return buffer;
+}
+
+// Outputs: checked before the work (check_writable(), make_output_directory()), then written
+// under a temporary name beside them and renamed (write_replacing()), so that a run that fails
+// or is stopped midway leaves an existing output as it was and never a half-written file.
+
+// `file` with ".partial" before its extension: the writers choose the format by the extension.
+inline std::string temporary_name(const std::string& file)
+{
+  const std::filesystem::path p(file);
+  return (p.parent_path() / (p.stem().string() + ".partial" + p.extension().string())).string();
+}
+
+// Whether `file` can be written: its temporary file is created, then removed.
+inline bool check_writable(const std::string& file, std::string& error)
+{
+  const std::string temporary = temporary_name(file);
+  const bool writable = std::ofstream(temporary).good();
+  std::remove(temporary.c_str());
+  if(!writable) error = "cannot write " + file + " (does its directory exist, is it writable?)";
+  return writable;
+}
+
+// Creates `dir` and its parents if needed.
+inline bool make_output_directory(const std::string& dir, std::string& error)
+{
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if(!ec && std::filesystem::is_directory(dir)) return true;
+  error = "cannot create the directory " + dir + (ec ? ": " + ec.message() : std::string(""));
+  return false;
+}
+
+// Writes `file` by `write(temporary name)`, then renames it over `file`; false, and `file`
+// untouched, if either fails.
+template <typename Write>
+bool write_replacing(const std::string& file, Write write)
+{
+  const std::string temporary = temporary_name(file);
+  if(write(temporary) && std::rename(temporary.c_str(), file.c_str()) == 0) return true;
+  std::remove(temporary.c_str());
+  return false;
 }
 
 // The default memory limit, three quarters of the physical memory, leaves room for the rest of

@@ -2,7 +2,7 @@
 // the icosphere of level K (10 * 4^K + 2 vertices), written to OUT, and its Hausdorff distance
 // to the input.
 //
-//   remesh_on_sphere [--level K] [--optimize none|area|isometric] [--max-memory MB] IN OUT
+//   remesh_on_sphere [--level K] [--optimize none|area|conformal|isometric] [--max-memory MB] IN OUT
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Surface_mesh.h>
@@ -55,7 +55,7 @@ int main(int argc, char** argv)
   }
 
   Mapped_mesh mapped;
-  if(!read_and_map(files[0], optimize, mapped, error))
+  if(!check_writable(files[1], error) || !read_and_map(files[0], optimize, mapped, error))
   {
     std::cerr << error << std::endl;
     return EXIT_FAILURE;
@@ -73,7 +73,9 @@ int main(int argc, char** argv)
     std::cerr << "resampling: " << resampled.message << std::endl;
     return EXIT_FAILURE;
   }
-  if(!CGAL::IO::write_polygon_mesh(files[1], remeshed, CGAL::parameters::stream_precision(17)))
+  if(!write_replacing(files[1], [&](const std::string& file) {
+       return CGAL::IO::write_polygon_mesh(file, remeshed, CGAL::parameters::stream_precision(17));
+     }))
   {
     std::cerr << files[1] << ": cannot write the file" << std::endl;
     return EXIT_FAILURE;

@@ -84,7 +84,7 @@ int main(int argc, char** argv)
     ("help,h", "print this help")
     ("methods", po::value<std::string>(&methods_list)->default_value(methods_list),
      "comma-separated: tutte, cotangent, inverse-length, authalic (nullspace method with these weights), "
-     "stereographic, two-hemispheres (the baselines), area, isometric (the Tutte map, then that distortion optimizer)")
+     "stereographic, two-hemispheres (the baselines), area, conformal, isometric (that distortion optimizer's map)")
     ("color", po::value<std::string>(&color_mode)->default_value("position"),
      "position (embeddings colored by original position) | area (log2 area ratio on the mesh) | angle (angle "
      "distortion on the mesh) | cube, equirectangular (the mesh textured with a checkerboard through sphere_uv()'s "
@@ -102,6 +102,7 @@ int main(int argc, char** argv)
   }
   if(vm.count("help")) { std::cout << visible << "\n"; return 0; }
   if(files.size() != 1) { std::cerr << "render_spheres: expected one MESH (see --help)\n"; return 1; }
+  if(!check_writable(output, error)) { std::cerr << "render_spheres: " << error << "\n"; return 1; }
   if(size < 8 || size > 4096) { std::cerr << "render_spheres: --panel-size must be in [8, 4096]\n"; return 1; }
   const bool textured = color_mode == "cube" || color_mode == "equirectangular";
   if(color_mode != "position" && color_mode != "area" && color_mode != "angle" && !textured)
@@ -123,8 +124,8 @@ int main(int argc, char** argv)
   for(std::string name; std::getline(list, name, ',');)
   {
     SMSP::Weight_type weights = SMSP::Weight_type::TUTTE;
-    // "area" and "isometric": the Tutte map, then that distortion optimizer.
-    const bool optimized = name == "area" || name == "isometric";
+    // "area", "conformal" and "isometric": that distortion optimizer's map.
+    const bool optimized = name == "area" || name == "conformal" || name == "isometric";
     const bool baseline = name == "stereographic" || name == "two-hemispheres";
     if(!optimized && !baseline && !weight_type_from_name(name, weights))
     { std::cerr << "render_spheres: unknown method '" << name << "' (see --help)\n"; return 1; }
@@ -264,7 +265,11 @@ int main(int argc, char** argv)
     }
     rasterize(sc, image, int(m + 1), size);
   }
-  if(!write_png(output, image)) { std::cerr << "render_spheres: cannot write " << output << "\n"; return 1; }
+  if(!write_replacing(output, [&](const std::string& file) { return write_png(file, image); }))
+  {
+    std::cerr << "render_spheres: cannot write " << output << "\n";
+    return 1;
+  }
   std::cout << "wrote " << output << " (" << image.width << " x " << image.height << ")\n";
   return 0;
 }

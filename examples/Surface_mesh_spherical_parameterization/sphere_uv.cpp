@@ -1,7 +1,7 @@
 // Texture coordinates from a certified spherical map, with the seams cut: writes the mesh as OBJ
 // with `vt` (through Assimp), then reads it back to check what was written.
 //
-//   sphere_uv [--layout cube|equirectangular] [--optimize none|area|isometric] IN OUT.obj
+//   sphere_uv [--layout cube|equirectangular] [--optimize none|area|conformal|isometric] IN OUT.obj
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/sphere_uv.h>
@@ -87,7 +87,7 @@ int main(int argc, char** argv)
     return vm.count("help") ? EXIT_SUCCESS : EXIT_FAILURE;
   }
   Mapped_mesh mapped;
-  if(!read_and_map(files[0], optimize, mapped, error))
+  if(!check_writable(files[1], error) || !read_and_map(files[0], optimize, mapped, error))
   {
     std::cerr << error << std::endl;
     return EXIT_FAILURE;
@@ -103,7 +103,7 @@ int main(int argc, char** argv)
   if(layout.inverted_faces > 0)
     std::cout << "warning: " << layout.inverted_faces << " uv triangles are inverted (slivers on the sphere, whose "
               << "arcs the equirectangular layout bends); the cube layout has none" << std::endl;
-  if(!write_textured_obj(mesh, uv, files[1]))
+  if(!write_replacing(files[1], [&](const std::string& file) { return write_textured_obj(mesh, uv, file); }))
   {
     std::cerr << files[1] << ": cannot write the file" << std::endl;
     return EXIT_FAILURE;

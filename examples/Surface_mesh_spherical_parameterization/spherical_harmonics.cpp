@@ -2,7 +2,7 @@
 // certified spherical map, and prints how far the expansion truncated at each degree is from the
 // mesh; --output writes the mesh rebuilt from the harmonics up to the largest degree.
 //
-//   spherical_harmonics [--degree L] [--optimize none|area|isometric] [--output OUT] IN
+//   spherical_harmonics [--degree L] [--optimize none|area|conformal|isometric] [--output OUT] IN
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Real_timer.h>
 #include <CGAL/Surface_mesh.h>
@@ -38,7 +38,7 @@ int main(int argc, char** argv)
     return vm.count("help") ? EXIT_SUCCESS : EXIT_FAILURE;
   }
   Mapped_mesh mapped;
-  if(!read_and_map(files[0], optimize, mapped, error))
+  if((!output.empty() && !check_writable(output, error)) || !read_and_map(files[0], optimize, mapped, error))
   {
     std::cerr << error << std::endl;
     return EXIT_FAILURE;
@@ -70,7 +70,9 @@ int main(int argc, char** argv)
       const std::array<double, 3> p = expansion.evaluate(sphere[v].x(), sphere[v].y(), sphere[v].z(), degree);
       rebuilt.point(v) = K::Point_3(p[0], p[1], p[2]);
     }
-    if(!CGAL::IO::write_polygon_mesh(output, rebuilt, CGAL::parameters::stream_precision(17)))
+    if(!write_replacing(output, [&](const std::string& file) {
+         return CGAL::IO::write_polygon_mesh(file, rebuilt, CGAL::parameters::stream_precision(17));
+       }))
     {
       std::cerr << output << ": cannot write the file" << std::endl;
       return EXIT_FAILURE;

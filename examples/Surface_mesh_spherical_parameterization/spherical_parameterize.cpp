@@ -103,10 +103,11 @@ void print_certificate(const SMSP::Certificate& c)
 
 bool write_report(const std::string& file, const json& report)
 {
-  if(file.empty()) return true;
-  std::ofstream out(file);
-  out << report.dump(2) << std::endl;
-  return bool(out);
+  return file.empty() || write_replacing(file, [&](const std::string& name) {
+           std::ofstream out(name);
+           out << report.dump(2) << std::endl;
+           return bool(out);
+         });
 }
 
 int verify(const std::string& mesh_file, const std::string& sphere_file, const std::string& report_file)
@@ -173,7 +174,8 @@ struct Settings
   double optimize_seconds = std::numeric_limits<double>::infinity();
   double conformal_weight = SMSP::Area_preserving_optimizer<>().conformal_weight();
   bool quiet = false, triangulate = false;
-  std::string progress_label;  // which mesh of a batch, for the progress line
+  std::string uncertified_file;  // where the last iterate of a run that is not certified goes
+  std::string progress_label;    // which mesh of a batch, for the progress line
 };
 
 // Progress on the standard error, after 2 s: on a terminal one line rewritten in place,
@@ -368,13 +370,17 @@ json map_mesh(const Settings& settings, const std::string& input, const std::str
   const auto d0 = std::chrono::steady_clock::now();
   const SMSP::Distortion_measures distortion = SMSP::measure_distortion(mesh, spm);
   const double distortion_seconds = seconds_since(d0);
+  // OUTPUT holds a certified map only; the last iterate of another goes where asked.
   const auto w0 = std::chrono::steady_clock::now();
+  const std::string destination = r.is_valid() ? output : settings.uncertified_file;
   bool written = false;
-  if(r.returned_map != SMSP::Returned_map::NONE)
+  if(r.returned_map != SMSP::Returned_map::NONE && !destination.empty())
   {
     Mesh sphere = mesh;
     for(vertex_descriptor u : vertices(sphere)) sphere.point(u) = spm[u];
-    written = CGAL::IO::write_polygon_mesh(output, sphere, CGAL::parameters::stream_precision(17));
+    written = write_replacing(destination, [&](const std::string& name) {
+      return CGAL::IO::write_polygon_mesh(name, sphere, CGAL::parameters::stream_precision(17));
+    });
   }
   const double write_seconds = seconds_since(w0);
 
@@ -395,7 +401,8 @@ json map_mesh(const Settings& settings, const std::string& input, const std::str
                                {"total", seconds_since(start)}};
   if(optimized) report["timings_seconds"]["optimize"] = r.timings.optimize;
   if(!r.is_valid())
-    reason = "NOT CERTIFIED: " + r.message + (written ? " (last iterate written to " + output + ")" : "");
+    reason = "NOT CERTIFIED: " + r.message
+             + (written ? " (last iterate written to " + destination + ")" : " (" + output + " not written)");
   else if(!written)
     reason = "cannot write " + output;
   return report;
@@ -407,8 +414,10 @@ int map_batch(Settings settings, const std::vector<std::string>& inputs, const s
 {
   if(inputs.empty()) return fail("no input mesh (arguments or --list)");
   if(report_file.empty()) report_file = dir + "/report.jsonl";
+  std::string error;
+  if(!make_output_directory(dir, error)) return fail(error);
   std::ofstream report(report_file);
-  if(!report) return fail("cannot write " + report_file + " (does " + dir + " exist?)");
+  if(!report) return fail("cannot write " + report_file);
   const auto start = std::chrono::steady_clock::now();
   std::size_t certified = 0, done = 0;
   json failed = json::array();
@@ -537,6 +546,8 @@ int run(int argc, char** argv)
     ("max-memory", po::value<double>(&memory_limit_mb)->default_value(default_memory_limit_mb(), "3/4 of the RAM"),
      "memory limit in MB (0: none): a mesh whose estimate exceeds it is refused before it is read, and an "
      "allocation past it ends the run with a message")
+    ("write-uncertified", po::value<std::string>(&settings.uncertified_file),
+     "if the map is not certified, write its last iterate to this file (OUTPUT holds certified maps only)")
     ("quiet,q", po::bool_switch(&settings.quiet), "no progress output");
   po::variables_map vm;
   std::string error;
@@ -551,6 +562,10 @@ int run(int argc, char** argv)
   if(!vm["conformal-weight"].defaulted() && settings.optimize_name != "area")
     return fail("--conformal-weight applies to --optimize area only");
   if(!list_file.empty() && !read_list(list_file, files)) return fail("cannot read the list " + list_file);
+  if(batch && !settings.uncertified_file.empty()) return fail("--write-uncertified takes one INPUT, not --output-dir");
+  // Every output checked before the work.
+  for(const std::string& file : {batch ? std::string() : files[1], report_file, settings.uncertified_file})
+    if(!file.empty() && !check_writable(file, error)) return fail(error);
 
   std::signal(SIGINT, on_interrupt);
   limit_data_segment(memory_limit_mb);

@@ -38,7 +38,7 @@ int main(int argc, char** argv)
   Mapped_mesh a, b;
   std::vector<std::vector<double>> table;
   SMSP::Sphere_rotation rotation;
-  if(!read_and_map(files[0], optimize, a, error) || (!attribute_file.empty() && !read_table(attribute_file, table, error))
+  if(!check_writable(files[2], error) || !read_and_map(files[0], optimize, a, error) || (!attribute_file.empty() && !read_table(attribute_file, table, error))
      || !read_and_map(files[1], optimize, b, error) || !sphere_rotation(a, b, landmark_file, rotation, error))
   {
     std::cerr << error << std::endl;
@@ -96,7 +96,9 @@ int main(int argc, char** argv)
       auto column = out.add_property_map<Mesh::Vertex_index, double>("v:attribute_" + std::to_string(k)).first;
       for(Mesh::Vertex_index v : vertices(out)) column[v] = values_b[v][Eigen::Index(k)];
     }
-  if(!CGAL::IO::write_PLY(files[2], out, CGAL::parameters::stream_precision(17)))
+  if(!write_replacing(files[2], [&](const std::string& file) {
+       return CGAL::IO::write_PLY(file, out, CGAL::parameters::stream_precision(17));
+     }))
   {
     std::cerr << files[2] << ": cannot write the file" << std::endl;
     return EXIT_FAILURE;

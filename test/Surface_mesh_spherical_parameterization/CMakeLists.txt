@@ -69,6 +69,16 @@ add_test(NAME tool_report_names_method COMMAND ${CMAKE_COMMAND} -E cat ${out}/dr
 set_tests_properties(tool_report_names_method PROPERTIES DEPENDS tool_dragknob_stereographic
                      PASS_REGULAR_EXPRESSION "\"method\": \"stereographic\"")
 tool_test(not_converged_diagnosis 1 "diagnosis: largest residual [0-9.e+-]+ at vertex [0-9]+; [0-9]+ vertices within a tenth.*NOT CERTIFIED" "--solver;multilevel;--optimize;none;--max-seconds;0;${data}/spot.off;${out}/spot_unsolved.off")
+# A run that is not certified leaves an existing OUTPUT as it was; its last iterate is written
+# only where asked. An OUTPUT that cannot be written is refused before the work.
+file(WRITE ${out}/kept.off "kept\n")
+tool_test(failed_run_keeps_output 1 "NOT CERTIFIED: .*kept.off not written" "--optimize;none;--max-seconds;0;${data}/spot.off;${out}/kept.off")
+add_test(NAME tool_output_kept COMMAND ${CMAKE_COMMAND} -E cat ${out}/kept.off)
+set_tests_properties(tool_output_kept PROPERTIES DEPENDS tool_failed_run_keeps_output PASS_REGULAR_EXPRESSION "^kept\n$")
+tool_test(write_uncertified 1 "NOT CERTIFIED: .*last iterate written to [^\n]*spot_last_iterate.off"
+          "--optimize;none;--max-seconds;0;--write-uncertified;${out}/spot_last_iterate.off;${data}/spot.off;${out}/x.off")
+tool_test(output_not_writable 1 "cannot write [^\n]*no_such_directory/x.off \\(does its directory exist" "${data}/spot.off;${out}/no_such_directory/x.off")
+tool_test(batch_makes_directory 0 "summary: 1 of 1 meshes certified" "--output-dir;${out}/new/batch;${data}/dragknob.off")
 tool_test(dragknob_conformal_weight 0 "optimizer \\(area, conformal weight 1\\).*certificate: bijective" "--conformal-weight;1;${data}/dragknob.off;${out}/dragknob_conformal.off")
 tool_test(bad_conformal_weight 1 "the conformal weight must be finite and at least 0" "--conformal-weight=-1;${data}/dragknob.off;${out}/x.off")
 tool_test(conformal_weight_without_area 1 "--conformal-weight applies to --optimize area only" "--optimize;isometric;--conformal-weight;1;${data}/dragknob.off;${out}/x.off")

@@ -1,12 +1,15 @@
 // The paper's two baselines give the documented embeddings: stereographic (cut face on a circle of
 // latitude >= 37 degrees around a pole), two hemispheres (cut on the equator, one side per
 // hemisphere, automatic or user-given cut; bad cuts rejected with an error code), and
-// parameterize() runs them as whole methods, certified.
+// parameterize() runs them as whole methods, certified; parameterize() and the optimizers on
+// other graphs (Polyhedron_3) and kernels (exact constructions, Simple_cartesian<double>).
 #include "test_support.h"
 
 #include <CGAL/surface_mesh_spherical_parameterization.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Polyhedron_3.h>
+#include <CGAL/Simple_cartesian.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/generators.h>
@@ -22,6 +25,24 @@ typedef Mesh::Vertex_index V;
 typedef Mesh::Property_map<V, Point_3> Sphere_map;
 
 static Sphere_map sphere_map(Mesh& m) { return m.add_property_map<V, Point_3>("v:smsp_sphere", Point_3(0, 0, 0)).first; }
+
+// dragknob with the points of `Kernel`: the nullspace map and both optimizers' maps certified.
+template <typename Kernel>
+static void check_kernel(const char* name)
+{
+  typedef CGAL::Surface_mesh<typename Kernel::Point_3> Kernel_mesh;
+  Kernel_mesh m;
+  SMSP_CHECK(SMSP::IO::read_triangle_mesh("data/dragknob.off", m).is_valid(), name << ": dragknob read");
+  auto spm = m.template add_property_map<typename Kernel_mesh::Vertex_index, typename Kernel::Point_3>("v:s").first;
+  const SMSP::Parameterization_result runs[3] = {
+    SMSP::parameterize(m, spm),
+    SMSP::parameterize(m, spm, SMSP::distortion_optimizer(SMSP::Area_preserving_optimizer<>())),
+    SMSP::parameterize(m, spm, SMSP::distortion_optimizer(SMSP::Conformal_optimizer<>()))};
+  for(int k = 0; k < 3; ++k)
+    SMSP_CHECK(runs[k].is_valid() && runs[k].certificate.is_bijective
+                 && (k == 0 ? runs[k].solved : runs[k].returned_map == SMSP::Returned_map::OPTIMIZER_BUILD),
+               name << (k == 0 ? ", nullspace: " : k == 1 ? ", area: " : ", conformal: ") << runs[k].message);
+}
 
 static Mesh::Property_map<Mesh::Edge_index, double> unit_weights(Mesh& m)
 {
@@ -210,6 +231,9 @@ int main()
       SMSP_CHECK(r.is_valid(), "inward Polyhedron_3, " << SMSP::method_name(method) << ": " << r.message);
     }
   }
+
+  check_kernel<CGAL::Exact_predicates_exact_constructions_kernel>("exact constructions");
+  check_kernel<CGAL::Simple_cartesian<double> >("Simple_cartesian<double>");
 
   // The two-hemisphere map is a valid start of the nullspace solver.
   {
