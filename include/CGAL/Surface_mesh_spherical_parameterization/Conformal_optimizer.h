@@ -34,7 +34,8 @@ namespace Surface_mesh_spherical_parameterization {
 /// cotangent weights (the first step of Choi, Lam and Lui's fast spherical conformal map), moved
 /// by Moebius transformations until the centre of its area is at the centre of the sphere. A
 /// few Newton steps then correct it where it is not conformal (near the cut face, and where
-/// cotangent weights were floored). Where that map turns a face over (it is not certified), the
+/// cotangent weights were floored). Where that map turns a face over, or gives a face an area
+/// that rounds to 0 (a protrusion whose conformal image needs areas below double precision), the
 /// map is built coarse to fine as by `Area_preserving_optimizer`, with this energy on the input
 /// mesh. `optimize()` takes Newton steps from a certified start.
 ///

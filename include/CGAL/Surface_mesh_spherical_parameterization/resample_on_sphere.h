@@ -52,6 +52,98 @@ inline Resampling_report resampling_failure(Error_code status, const std::string
   return report;
 }
 
+// The failure report if `sampling` cannot be resampled on within `limit` bytes (empty, not a triangle mesh, or a
+// vertex that is isolated or no direction), else a report with status `OK`, to be filled by the caller.
+template <typename SamplingMesh>
+Resampling_report check_sampling(const SamplingMesh& sampling, std::size_t limit)
+{
+  typedef boost::graph_traits<SamplingMesh> SGT;
+  const std::size_t n = num_vertices(sampling);
+  if(n == 0 || num_faces(sampling) == 0 || !is_triangle_mesh(sampling))
+    return resampling_failure(ERROR_INVALID_PARAMETER, "the sampling mesh is empty or not a triangle mesh");
+  if(resampling_memory_estimate(n) > limit)
+    return resampling_failure(
+      ERROR_MEMORY_LIMIT, "the sampling needs about " + std::to_string(resampling_memory_estimate(n) >> 20) +
+                            " MB, more than the limit of " + std::to_string(limit >> 20) + " MB");
+
+  const auto directions = get_const_property_map(CGAL::vertex_point, sampling);
+  for(typename SGT::vertex_descriptor v : vertices(sampling))
+  {
+    const auto& d = get(directions, v);
+    if(halfedge(v, sampling) == SGT::null_halfedge()
+       || !is_direction(CGAL::to_double(d.x()), CGAL::to_double(d.y()), CGAL::to_double(d.z())))
+      return resampling_failure(ERROR_INVALID_PARAMETER, "a vertex of the sampling mesh is isolated, at "
+                                                         "the origin or has a coordinate that is not finite");
+  }
+  return Resampling_report();
+}
+
+// Fills `points`, by vertex index, with the mesh point that `locator`'s map sends to each direction of `sampling`;
+// returns the faces visited by the walks, breadth-first so that each starts from a neighbour's face (a few steps).
+template <typename SamplingMesh, typename VertexIndexMap, typename TriangleMesh, typename VertexSphereMap,
+          typename VertexPointMap, typename OutputPoint>
+std::size_t locate_sampling(const SamplingMesh& sampling, const VertexIndexMap& vim,
+                            const Sphere_point_location<TriangleMesh, VertexSphereMap>& locator,
+                            const VertexPointMap& vpm, std::vector<OutputPoint>& points)
+{
+  typedef boost::graph_traits<SamplingMesh> SGT;
+  typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
+  const face_descriptor no_face = boost::graph_traits<TriangleMesh>::null_face();
+  const std::size_t n = num_vertices(sampling);
+  const auto directions = get_const_property_map(CGAL::vertex_point, sampling);
+  std::vector<face_descriptor> found(n, no_face);
+  std::vector<typename SGT::vertex_descriptor> queue;
+  std::vector<char> queued(n, 0);
+  queue.reserve(n);
+  std::size_t walk_steps = 0;
+  for(typename SGT::vertex_descriptor seed : vertices(sampling))
+  {
+    if(queued[get(vim, seed)]) continue;
+    queued[get(vim, seed)] = 1;
+    queue.push_back(seed);
+    for(std::size_t head = queue.size() - 1; head < queue.size(); ++head)
+    {
+      const typename SGT::vertex_descriptor v = queue[head];
+      const auto& d = get(directions, v);
+      const double x = CGAL::to_double(d.x()), y = CGAL::to_double(d.y()), z = CGAL::to_double(d.z());
+      typename Sphere_point_location<TriangleMesh, VertexSphereMap>::Location where;
+      face_descriptor hint = no_face;
+      for(typename SGT::vertex_descriptor w : vertices_around_target(halfedge(v, sampling), sampling))
+        if(found[get(vim, w)] != no_face) hint = found[get(vim, w)];
+      const bool located =
+        hint == no_face ? locator.locate(x, y, z, where) : locator.locate(x, y, z, hint, where, &walk_steps);
+      CGAL_assertion(located);  // the map is certified and the direction checked
+      CGAL_USE(located);
+      found[get(vim, v)] = where.face;
+      const auto p = locator.interpolate_point(where, vpm);
+      points[get(vim, v)] = OutputPoint(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+      for(typename SGT::vertex_descriptor w : vertices_around_target(halfedge(v, sampling), sampling))
+        if(!queued[get(vim, w)])
+        {
+          queued[get(vim, w)] = 1;
+          queue.push_back(w);
+        }
+    }
+  }
+  return walk_steps;
+}
+
+// The faces of `sampling` as triples of vertex indices, the polygon soup of the output mesh.
+template <typename SamplingMesh, typename VertexIndexMap>
+std::vector<std::array<std::size_t, 3>> sampling_triangles(const SamplingMesh& sampling, const VertexIndexMap& vim)
+{
+  typedef boost::graph_traits<SamplingMesh> SGT;
+  std::vector<std::array<std::size_t, 3>> triangles;
+  triangles.reserve(num_faces(sampling));
+  for(typename SGT::face_descriptor f : faces(sampling))
+  {
+    const typename SGT::halfedge_descriptor h = halfedge(f, sampling);
+    triangles.push_back({{get(vim, source(h, sampling)), get(vim, target(h, sampling)),
+                          get(vim, target(next(h, sampling), sampling))}});
+  }
+  return triangles;
+}
+
 } // namespace internal
 
 /// \ingroup PkgSphericalParameterizationApplications
@@ -102,30 +194,12 @@ template <typename TriangleMesh, typename VertexSphereMap, typename SamplingMesh
 Resampling_report resample_on_sphere(const TriangleMesh& tm, VertexSphereMap spm, const SamplingMesh& sampling,
                                      OutputMesh& out, const NamedParameters& np = parameters::default_values())
 {
-  typedef boost::graph_traits<SamplingMesh> SGT;
-  typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
   typedef Sphere_point_location<TriangleMesh, VertexSphereMap> Locator;
-  const face_descriptor no_face = boost::graph_traits<TriangleMesh>::null_face();
-
   const std::size_t limit = parameters::choose_parameter(parameters::get_parameter(np, smsp_np::memory_limit),
                                                          std::numeric_limits<std::size_t>::max());
-  const std::size_t n = num_vertices(sampling);
-  if(n == 0 || num_faces(sampling) == 0 || !is_triangle_mesh(sampling))
-    return internal::resampling_failure(ERROR_INVALID_PARAMETER, "the sampling mesh is empty or not a triangle mesh");
-  if(resampling_memory_estimate(n) > limit)
-    return internal::resampling_failure(
-      ERROR_MEMORY_LIMIT, "the sampling needs about " + std::to_string(resampling_memory_estimate(n) >> 20) +
-                            " MB, more than the limit of " + std::to_string(limit >> 20) + " MB");
+  Resampling_report report = internal::check_sampling(sampling, limit);
+  if(!report.is_valid()) return report;
 
-  const auto directions = get_const_property_map(CGAL::vertex_point, sampling);
-  for(typename SGT::vertex_descriptor v : vertices(sampling))
-  {
-    const auto& d = get(directions, v);
-    if(halfedge(v, sampling) == SGT::null_halfedge()
-       || !internal::is_direction(CGAL::to_double(d.x()), CGAL::to_double(d.y()), CGAL::to_double(d.z())))
-      return internal::resampling_failure(ERROR_INVALID_PARAMETER, "a vertex of the sampling mesh is isolated, at "
-                                                                   "the origin or has a coordinate that is not finite");
-  }
   const auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
                                                 get_const_property_map(CGAL::vertex_point, tm));
   typedef typename boost::property_traits<typename GetVertexPointMap<OutputMesh>::type>::value_type Output_point;
@@ -136,61 +210,16 @@ Resampling_report resample_on_sphere(const TriangleMesh& tm, VertexSphereMap spm
     if(locator.status() != OK)
       return internal::resampling_failure(ERROR_NOT_BIJECTIVE,
                                           "the spherical map is " + locator.certificate().verdict());
-
-    // Breadth-first over the sampling, so that each walk starts from the face of a neighbour's
-    // direction: a few steps each, instead of a tree query.
     const auto vim = get_initialized_vertex_index_map(sampling);
-    std::vector<Output_point> points(n);
-    std::vector<face_descriptor> found(n, no_face);
-    std::vector<typename SGT::vertex_descriptor> queue;
-    std::vector<char> queued(n, 0);
-    queue.reserve(n);
-    std::size_t walk_steps = 0;
-    for(typename SGT::vertex_descriptor seed : vertices(sampling))
-    {
-      if(queued[get(vim, seed)]) continue;
-      queued[get(vim, seed)] = 1;
-      queue.push_back(seed);
-      for(std::size_t head = queue.size() - 1; head < queue.size(); ++head)
-      {
-        const typename SGT::vertex_descriptor v = queue[head];
-        const auto& d = get(directions, v);
-        const double x = CGAL::to_double(d.x()), y = CGAL::to_double(d.y()), z = CGAL::to_double(d.z());
-        typename Locator::Location where;
-        face_descriptor hint = no_face;
-        for(typename SGT::vertex_descriptor w : vertices_around_target(halfedge(v, sampling), sampling))
-          if(found[get(vim, w)] != no_face) hint = found[get(vim, w)];
-        const bool located =
-          hint == no_face ? locator.locate(x, y, z, where) : locator.locate(x, y, z, hint, where, &walk_steps);
-        CGAL_assertion(located);  // the map is certified and the direction checked
-        CGAL_USE(located);
-        found[get(vim, v)] = where.face;
-        const auto p = locator.interpolate_point(where, vpm);
-        points[get(vim, v)] = Output_point(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-        for(typename SGT::vertex_descriptor w : vertices_around_target(halfedge(v, sampling), sampling))
-          if(!queued[get(vim, w)])
-          {
-            queued[get(vim, w)] = 1;
-            queue.push_back(w);
-          }
-      }
-    }
+    std::vector<Output_point> points(num_vertices(sampling));
+    report.walk_steps = internal::locate_sampling(sampling, vim, locator, vpm, points);
+    const std::vector<std::array<std::size_t, 3>> triangles = internal::sampling_triangles(sampling, vim);
 
-    std::vector<std::array<std::size_t, 3>> triangles;
-    triangles.reserve(num_faces(sampling));
-    for(typename SGT::face_descriptor f : faces(sampling))
-    {
-      const typename SGT::halfedge_descriptor h = halfedge(f, sampling);
-      triangles.push_back({{get(vim, source(h, sampling)), get(vim, target(h, sampling)),
-                            get(vim, target(next(h, sampling), sampling))}});
-    }
     cleared = true;
     clear(out);
     Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, triangles, out);
-    Resampling_report report;
     report.vertices = num_vertices(out);
     report.faces = num_faces(out);
-    report.walk_steps = walk_steps;
     report.message = "resampled on " + std::to_string(report.vertices) + " vertices";
     return report;
   }

@@ -24,6 +24,7 @@
 #include <set>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace CGAL {
 namespace Surface_mesh_spherical_parameterization {
@@ -108,6 +109,263 @@ inline bool cube_tile(int face, const Uv_vec& d, std::array<double, 2>& st)
   return true;
 }
 
+// The uv of each corner, three per face, in the order of `faces(tm)`, before anything is written.
+template <typename Halfedge>
+using Uv_corners = std::vector<std::pair<Halfedge, std::array<double, 2>>>;
+
+// The unit direction of `v` on the spherical map: the layouts need only its direction, in doubles.
+template <typename VertexSphereMap, typename Vertex>
+Uv_vec sphere_direction(const VertexSphereMap& spm, Vertex v)
+{
+  const auto& p = get(spm, v);
+  return uv_vec(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+}
+
+// Whether `b` is a neighbour of `a`, that is the two share a face in a triangle mesh: such poles would leave a
+// face with both poles, whose uv triangle is degenerate.
+template <typename TriangleMesh, typename Vertex>
+bool share_a_face(const TriangleMesh& tm, Vertex a, Vertex b)
+{
+  for(Vertex w : vertices_around_target(halfedge(a, tm), tm))
+    if(w == b) return true;
+  return false;
+}
+
+// The number of uv triangles of `corners` that are not positive by the exact 2D orientation: the report's
+// count, and the measure by which the equirectangular layout chooses its poles.
+template <typename Halfedge>
+std::size_t inverted_faces(const Uv_corners<Halfedge>& corners)
+{
+  typedef Exact_predicates_inexact_constructions_kernel::Point_2 P2;
+  auto point = [&corners](std::size_t k) { return P2(corners[k].second[0], corners[k].second[1]); };
+  std::size_t n = 0;
+  for(std::size_t i = 0; i < corners.size(); i += 3)
+    n += CGAL::orientation(point(i), point(i + 1), point(i + 2)) != LEFT_TURN;
+  return n;
+}
+
+// The 43 axes near which the north pole is sought: +z first (the default pole), then the 42 vertices of the
+// icosphere of level 1, so that the candidates are spread all around the sphere.
+inline std::vector<Uv_vec> pole_axes()
+{
+  std::vector<Uv_vec> axes = {{{0, 0, 1}}};
+  const double t = (1 + std::sqrt(5.)) / 2;
+  const Uv_vec ico[12] = {{{-1, t, 0}}, {{1, t, 0}}, {{-1, -t, 0}}, {{1, -t, 0}}, {{0, -1, t}}, {{0, 1, t}},
+                          {{0, -1, -t}}, {{0, 1, -t}}, {{t, 0, -1}}, {{t, 0, 1}}, {{-t, 0, -1}}, {{-t, 0, 1}}};
+  for(int a = 0; a < 12; ++a)
+  {
+    axes.push_back(uv_vec(ico[a][0], ico[a][1], ico[a][2]));
+    for(int b = a + 1; b < 12; ++b)
+    {
+      const Uv_vec m = {{ico[a][0] + ico[b][0], ico[a][1] + ico[b][1], ico[a][2] + ico[b][2]}};
+      if(Pole_frame::dot(m, m) > 7) axes.push_back(uv_vec(m[0], m[1], m[2]));  // an edge midpoint
+    }
+  }
+  return axes;
+}
+
+// The north poles to try, in order: the `north_pole` parameter if given, else the vertices nearest the
+// `pole_axes()`, each once, so that the layout with the fewest inverted faces can be kept.
+template <typename TriangleMesh, typename VertexSphereMap, typename NamedParameters>
+std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>
+north_pole_candidates(const TriangleMesh& tm, const VertexSphereMap& spm, const NamedParameters& np)
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::vertex_descriptor vertex_descriptor;
+  std::vector<vertex_descriptor> norths;
+  const auto given_north = parameters::get_parameter(np, smsp_np::north_pole);
+  if(!parameters::is_default_parameter<NamedParameters, smsp_np::north_pole_t>::value)
+    norths.push_back(parameters::choose_parameter(given_north, GT::null_vertex()));
+  else
+  {
+    for(const Uv_vec& axis : pole_axes())
+    {
+      vertex_descriptor nearest = *vertices(tm).begin();
+      for(vertex_descriptor v : vertices(tm))
+        if(Pole_frame::dot(sphere_direction(spm, v), axis) > Pole_frame::dot(sphere_direction(spm, nearest), axis))
+          nearest = v;
+      if(std::find(norths.begin(), norths.end(), nearest) == norths.end()) norths.push_back(nearest);
+    }
+  }
+  return norths;
+}
+
+// The south pole for `north`: the `south_pole` parameter if given, else the vertex nearest the antipode of
+// `north` among those that share no face with it; the null vertex if there is none, which the caller refuses.
+template <typename TriangleMesh, typename VertexSphereMap, typename NamedParameters>
+typename boost::graph_traits<TriangleMesh>::vertex_descriptor
+south_pole_for(const TriangleMesh& tm, const VertexSphereMap& spm,
+               typename boost::graph_traits<TriangleMesh>::vertex_descriptor north, const NamedParameters& np)
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::vertex_descriptor vertex_descriptor;
+  vertex_descriptor south = GT::null_vertex();
+  for(vertex_descriptor v : vertices(tm))
+    if(v != north && !share_a_face(tm, v, north)
+       && (south == GT::null_vertex()
+           || Pole_frame::dot(sphere_direction(spm, v), sphere_direction(spm, north))
+                < Pole_frame::dot(sphere_direction(spm, south), sphere_direction(spm, north))))
+      south = v;
+  return parameters::choose_parameter(parameters::get_parameter(np, smsp_np::south_pole), south);
+}
+
+// The equirectangular corners for the poles `north` and `south` (replacing those in `corners`); returns the
+// number of faces moved across the seam, which the report gives for the poles that are kept.
+template <typename TriangleMesh, typename VertexSphereMap, typename UvCorners>
+std::size_t equirectangular_corners(const TriangleMesh& tm, const VertexSphereMap& spm,
+                                    typename boost::graph_traits<TriangleMesh>::vertex_descriptor north,
+                                    typename boost::graph_traits<TriangleMesh>::vertex_descriptor south,
+                                    UvCorners& corners)
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::vertex_descriptor vertex_descriptor;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  const Pole_frame frame(sphere_direction(spm, north), sphere_direction(spm, south));
+  corners.clear();
+  std::size_t seam_faces = 0;
+  for(auto f : faces(tm))
+  {
+    halfedge_descriptor h[3];
+    h[0] = halfedge(f, tm), h[1] = next(h[0], tm), h[2] = next(h[1], tm);
+    std::array<double, 2> uv[3];
+    int pole = -1;
+    for(int k = 0; k < 3; ++k)
+    {
+      const vertex_descriptor v = target(h[k], tm);
+      if(v == north || v == south)
+      {
+        pole = k;
+        uv[k] = {{0, v == north ? 1. : 0.}};
+      }
+      else
+        uv[k] = frame.uv(sphere_direction(spm, v));
+    }
+    double low = 2, high = -1;
+    for(int k = 0; k < 3; ++k)
+      if(k != pole) low = (std::min)(low, uv[k][0]), high = (std::max)(high, uv[k][0]);
+    if(high - low > 0.5)
+    {
+      ++seam_faces;
+      for(int k = 0; k < 3; ++k)
+        if(k != pole && uv[k][0] < 0.5) uv[k][0] += 1;
+    }
+    if(pole >= 0) uv[pole][0] = (uv[(pole + 1) % 3][0] + uv[(pole + 2) % 3][0]) / 2;
+    for(int k = 0; k < 3; ++k) corners.emplace_back(h[k], uv[k]);
+  }
+  return seam_faces;
+}
+
+// The equirectangular corners of the first candidate north pole with the fewest inverted faces, and their
+// seam-face count in `seam_faces`; false, as soon as a candidate's poles are equal or share a face.
+template <typename TriangleMesh, typename VertexSphereMap, typename NamedParameters, typename UvCorners>
+bool equirectangular_layout(const TriangleMesh& tm, const VertexSphereMap& spm, const NamedParameters& np,
+                            UvCorners& corners, std::size_t& seam_faces)
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::vertex_descriptor vertex_descriptor;
+  UvCorners trial;
+  std::size_t fewest = std::size_t(-1);
+  for(vertex_descriptor north : north_pole_candidates(tm, spm, np))
+  {
+    const vertex_descriptor south = south_pole_for(tm, spm, north, np);
+    if(south == GT::null_vertex() || south == north || share_a_face(tm, south, north)) return false;
+    const std::size_t trial_seam_faces = equirectangular_corners(tm, spm, north, south, trial);
+    const std::size_t n = inverted_faces(trial);
+    if(n < fewest)
+    {
+      fewest = n;
+      corners.swap(trial);
+      seam_faces = trial_seam_faces;
+    }
+    if(n == 0) break;
+  }
+  return true;
+}
+
+typedef std::array<std::array<double, 2>, 3> Cube_tile_corners;
+
+// The cube face (0..5) where the corners `d` of a face reach least past the border, with their tile coordinates
+// in `best_st` and that reach in `best_reach`; -1 if all reach past `best_reach` as given, the largest allowed.
+inline int nearest_cube_face(const Uv_vec (&d)[3], double& best_reach, Cube_tile_corners& best_st)
+{
+  int best = -1;
+  for(int face = 0; face < 6; ++face)
+  {
+    double reach = 0;
+    Cube_tile_corners trial;
+    for(int k = 0; k < 3 && reach <= best_reach; ++k)
+      reach = cube_tile(face, d[k], trial[k]) ? (std::max)({reach, std::abs(trial[k][0]), std::abs(trial[k][1])})
+                                              : HUGE_VAL;
+    if(reach <= best_reach) best = face, best_reach = reach, best_st = trial;
+  }
+  return best;
+}
+
+// The cube corners, each face on its `nearest_cube_face()`, in tiles that keep the margin the farthest reach
+// needs (a quarter of the cube face at least); false, with their count, if faces reach past 3 everywhere.
+template <typename TriangleMesh, typename VertexSphereMap, typename UvCorners>
+bool cube_layout(const TriangleMesh& tm, const VertexSphereMap& spm, UvCorners& corners, std::size_t& seam_faces,
+                 std::size_t& too_large)
+{
+  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+  const double largest_margin = 3;  // reach allowed; the tile is 5% wider
+  std::vector<int> tile;
+  std::vector<Cube_tile_corners> st;
+  double margin = 1.25;
+  too_large = 0;
+  for(auto f : faces(tm))
+  {
+    const halfedge_descriptor h0 = halfedge(f, tm);
+    const Uv_vec d[3] = {sphere_direction(spm, target(h0, tm)), sphere_direction(spm, target(next(h0, tm), tm)),
+                         sphere_direction(spm, target(next(next(h0, tm), tm), tm))};
+    double best_reach = largest_margin;
+    Cube_tile_corners best_st;
+    const int best = nearest_cube_face(d, best_reach, best_st);
+    too_large += best < 0;
+    seam_faces += best_reach > 1;
+    margin = (std::max)(margin, 1.05 * best_reach);  // the farthest corner inside the tile, not on its border
+    tile.push_back(best);
+    st.push_back(best_st);
+  }
+  if(too_large > 0) return false;
+  const double scale = 0.5 / margin;  // [-margin, margin]^2 fills the tile
+  std::size_t i = 0;
+  for(auto f : faces(tm))
+  {
+    halfedge_descriptor h = halfedge(f, tm);
+    for(int k = 0; k < 3; ++k, h = next(h, tm))
+      corners.emplace_back(h, std::array<double, 2>{{(tile[i] % 3 + 0.5 + scale * st[i][k][0]) / 3,
+                                                     (1 - tile[i] / 3 + 0.5 + scale * st[i][k][1]) / 2}});
+    ++i;
+  }
+  return true;
+}
+
+// Writes each corner's uv to `uvm`; returns the number of distinct (vertex, uv) pairs, the vertices of the
+// texture with the seam duplicates.
+template <typename TriangleMesh, typename UvCorners, typename HalfedgeUvMap>
+std::size_t write_uv(const TriangleMesh& tm, const UvCorners& corners, HalfedgeUvMap& uvm)
+{
+  typedef typename boost::property_traits<HalfedgeUvMap>::value_type Uv;
+  std::set<std::pair<typename boost::graph_traits<TriangleMesh>::vertex_descriptor, std::array<double, 2>>> distinct;
+  for(const auto& corner : corners)
+  {
+    put(uvm, corner.first, Uv(corner.second[0], corner.second[1]));
+    distinct.emplace(target(corner.first, tm), corner.second);
+  }
+  return distinct.size();
+}
+
+// The report's line for the user: the layout and its counts, against the vertices of `tm`.
+template <typename TriangleMesh>
+std::string uv_message(const TriangleMesh& tm, Uv_layout layout, const Uv_report& report)
+{
+  return std::string(layout == Uv_layout::CUBE ? "cube" : "equirectangular") + " layout: "
+         + std::to_string(report.texture_vertices) + " texture vertices for " + std::to_string(num_vertices(tm))
+         + " vertices, " + std::to_string(report.seam_faces) + " faces across a seam, "
+         + std::to_string(report.inverted_faces) + " inverted";
+}
+
 } // namespace internal
 
 /// \ingroup PkgSphericalParameterizationApplications
@@ -169,11 +427,7 @@ template <typename TriangleMesh, typename VertexSphereMap, typename HalfedgeUvMa
 Uv_report sphere_uv(const TriangleMesh& tm, VertexSphereMap spm, Uv_layout layout, HalfedgeUvMap uvm,
                     const NamedParameters& np = parameters::default_values())
 {
-  typedef boost::graph_traits<TriangleMesh> GT;
-  typedef typename GT::vertex_descriptor vertex_descriptor;
-  typedef typename GT::halfedge_descriptor halfedge_descriptor;
-  typedef typename boost::property_traits<HalfedgeUvMap>::value_type Uv;
-  typedef internal::Uv_vec Vec;
+  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
   Uv_report report;
   auto fail = [&report](Error_code status, const std::string& message) {
     report.status = status;
@@ -182,174 +436,26 @@ Uv_report sphere_uv(const TriangleMesh& tm, VertexSphereMap spm, Uv_layout layou
   };
   const Certificate certificate = certify_spherical_embedding(tm, spm);
   if(!certificate.is_bijective) return fail(ERROR_NOT_BIJECTIVE, "the spherical map is " + certificate.verdict());
-  auto direction = [&](vertex_descriptor v) {
-    const auto& p = get(spm, v);
-    return internal::uv_vec(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  };
-  auto share_a_face = [&tm](vertex_descriptor a, vertex_descriptor b) {
-    for(vertex_descriptor w : vertices_around_target(halfedge(a, tm), tm))
-      if(w == b) return true;
-    return false;
-  };
-  typedef std::vector<std::pair<halfedge_descriptor, std::array<double, 2>>> Corners;  // three per face
-  auto inverted = [](const Corners& corners) {
-    typedef Exact_predicates_inexact_constructions_kernel::Point_2 P2;
-    auto point = [&corners](std::size_t k) { return P2(corners[k].second[0], corners[k].second[1]); };
-    std::size_t n = 0;
-    for(std::size_t i = 0; i < corners.size(); i += 3) n += CGAL::orientation(point(i), point(i + 1), point(i + 2)) != LEFT_TURN;
-    return n;
-  };
 
-  // The corners' coordinates, face by face, before anything is written.
-  Corners corners;
+  internal::Uv_corners<halfedge_descriptor> corners;
   if(layout == Uv_layout::EQUIRECTANGULAR)
   {
-    // The pole vertices: those given, else, of the vertices nearest 43 axes spread over the
-    // sphere, the north pole whose layout has the fewest inverted faces.
-    std::vector<vertex_descriptor> norths;
-    const auto given_north = parameters::get_parameter(np, smsp_np::north_pole);
-    if(!parameters::is_default_parameter<NamedParameters, smsp_np::north_pole_t>::value)
-      norths.push_back(parameters::choose_parameter(given_north, GT::null_vertex()));
-    else
-    {
-      // The vertices nearest the 42 vertices of the icosphere of level 1: axes all around.
-      std::vector<Vec> axes = {{{0, 0, 1}}};
-      const double t = (1 + std::sqrt(5.)) / 2;
-      const Vec ico[12] = {{{-1, t, 0}}, {{1, t, 0}}, {{-1, -t, 0}}, {{1, -t, 0}}, {{0, -1, t}}, {{0, 1, t}},
-                           {{0, -1, -t}}, {{0, 1, -t}}, {{t, 0, -1}}, {{t, 0, 1}}, {{-t, 0, -1}}, {{-t, 0, 1}}};
-      for(int a = 0; a < 12; ++a)
-      {
-        axes.push_back(internal::uv_vec(ico[a][0], ico[a][1], ico[a][2]));
-        for(int b = a + 1; b < 12; ++b)
-        {
-          const Vec m = {{ico[a][0] + ico[b][0], ico[a][1] + ico[b][1], ico[a][2] + ico[b][2]}};
-          if(internal::Pole_frame::dot(m, m) > 7) axes.push_back(internal::uv_vec(m[0], m[1], m[2]));  // an edge midpoint
-        }
-      }
-      for(const Vec& axis : axes)
-      {
-        vertex_descriptor nearest = *vertices(tm).begin();
-        for(vertex_descriptor v : vertices(tm))
-          if(internal::Pole_frame::dot(direction(v), axis) > internal::Pole_frame::dot(direction(nearest), axis)) nearest = v;
-        if(std::find(norths.begin(), norths.end(), nearest) == norths.end()) norths.push_back(nearest);
-      }
-    }
-    Corners trial;
-    std::size_t fewest = std::size_t(-1);
-    for(vertex_descriptor north : norths)
-    {
-      vertex_descriptor south = GT::null_vertex();
-      for(vertex_descriptor v : vertices(tm))
-        if(v != north && !share_a_face(v, north)
-           && (south == GT::null_vertex() || internal::Pole_frame::dot(direction(v), direction(north))
-                                               < internal::Pole_frame::dot(direction(south), direction(north))))
-          south = v;
-      south = parameters::choose_parameter(parameters::get_parameter(np, smsp_np::south_pole), south);
-      if(south == GT::null_vertex() || south == north || share_a_face(south, north))
-        return fail(ERROR_INVALID_PARAMETER, "the poles of the equirectangular layout must be two vertices that share no face");
-      const internal::Pole_frame frame(direction(north), direction(south));
-      trial.clear();
-      std::size_t seam_faces = 0;
-      for(auto f : faces(tm))
-      {
-        halfedge_descriptor h[3];
-        h[0] = halfedge(f, tm), h[1] = next(h[0], tm), h[2] = next(h[1], tm);
-        std::array<double, 2> uv[3];
-        int pole = -1;
-        for(int k = 0; k < 3; ++k)
-        {
-          const vertex_descriptor v = target(h[k], tm);
-          if(v == north || v == south)
-          {
-            pole = k;
-            uv[k] = {{0, v == north ? 1. : 0.}};
-          }
-          else
-            uv[k] = frame.uv(direction(v));
-        }
-        double low = 2, high = -1;
-        for(int k = 0; k < 3; ++k)
-          if(k != pole) low = (std::min)(low, uv[k][0]), high = (std::max)(high, uv[k][0]);
-        if(high - low > 0.5)
-        {
-          ++seam_faces;
-          for(int k = 0; k < 3; ++k)
-            if(k != pole && uv[k][0] < 0.5) uv[k][0] += 1;
-        }
-        if(pole >= 0) uv[pole][0] = (uv[(pole + 1) % 3][0] + uv[(pole + 2) % 3][0]) / 2;
-        for(int k = 0; k < 3; ++k) trial.emplace_back(h[k], uv[k]);
-      }
-      const std::size_t n = inverted(trial);
-      if(n < fewest)
-      {
-        fewest = n;
-        corners.swap(trial);
-        report.seam_faces = seam_faces;
-      }
-      if(n == 0) break;
-    }
+    if(!internal::equirectangular_layout(tm, spm, np, corners, report.seam_faces))
+      return fail(ERROR_INVALID_PARAMETER,
+                  "the poles of the equirectangular layout must be two vertices that share no face");
   }
   else
   {
-    // Each face on the cube face where its corners are nearest the centre, so that faces along
-    // the cube's edges reach as little as possible past it; the tiles keep the margin that the
-    // farthest reach needs (a quarter of the cube face at least, 3 at most).
-    const double largest_margin = 3;  // reach allowed; the tile is 5% wider
-    std::vector<int> tile;
-    std::vector<std::array<std::array<double, 2>, 3>> st;
-    double margin = 1.25;
     std::size_t too_large = 0;
-    for(auto f : faces(tm))
-    {
-      const halfedge_descriptor h0 = halfedge(f, tm);
-      const Vec d[3] = {direction(target(h0, tm)), direction(target(next(h0, tm), tm)),
-                        direction(target(next(next(h0, tm), tm), tm))};
-      int best = -1;
-      double best_reach = largest_margin;
-      std::array<std::array<double, 2>, 3> best_st;
-      for(int face = 0; face < 6; ++face)
-      {
-        double reach = 0;
-        std::array<std::array<double, 2>, 3> trial;
-        for(int k = 0; k < 3 && reach <= best_reach; ++k)
-          reach = internal::cube_tile(face, d[k], trial[k])
-                    ? (std::max)({reach, std::abs(trial[k][0]), std::abs(trial[k][1])}) : HUGE_VAL;
-        if(reach <= best_reach) best = face, best_reach = reach, best_st = trial;
-      }
-      too_large += best < 0;
-      report.seam_faces += best_reach > 1;
-      margin = (std::max)(margin, 1.05 * best_reach);  // the farthest corner inside the tile, not on its border
-      tile.push_back(best);
-      st.push_back(best_st);
-    }
-    if(too_large > 0)
+    if(!internal::cube_layout(tm, spm, corners, report.seam_faces, too_large))
       return fail(ERROR_INVALID_PARAMETER, std::to_string(too_large) + " faces are too large for a cube tile "
                                                                        "(refine the mesh)");
-    const double scale = 0.5 / margin;  // [-margin, margin]^2 fills the tile
-    std::size_t i = 0;
-    for(auto f : faces(tm))
-    {
-      halfedge_descriptor h = halfedge(f, tm);
-      for(int k = 0; k < 3; ++k, h = next(h, tm))
-        corners.emplace_back(h, std::array<double, 2>{{(tile[i] % 3 + 0.5 + scale * st[i][k][0]) / 3,
-                                                       (1 - tile[i] / 3 + 0.5 + scale * st[i][k][1]) / 2}});
-      ++i;
-    }
   }
 
-  // Written, counted and checked.
-  report.inverted_faces = inverted(corners);
-  std::set<std::pair<vertex_descriptor, std::array<double, 2>>> distinct;
-  for(const auto& corner : corners)
-  {
-    put(uvm, corner.first, Uv(corner.second[0], corner.second[1]));
-    distinct.emplace(target(corner.first, tm), corner.second);
-  }
-  report.texture_vertices = distinct.size();
-  report.message = std::string(layout == Uv_layout::CUBE ? "cube" : "equirectangular") + " layout: "
-                   + std::to_string(report.texture_vertices) + " texture vertices for " + std::to_string(num_vertices(tm))
-                   + " vertices, " + std::to_string(report.seam_faces) + " faces across a seam, "
-                   + std::to_string(report.inverted_faces) + " inverted";
+  // Checked, written and reported.
+  report.inverted_faces = internal::inverted_faces(corners);
+  report.texture_vertices = internal::write_uv(tm, corners, uvm);
+  report.message = internal::uv_message(tm, layout, report);
   return report;
 }
 

@@ -10,7 +10,9 @@
 
 #include <CGAL/Surface_mesh_spherical_parameterization/Error_code.h>
 
+#include <CGAL/Dynamic_property_map.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -52,7 +54,8 @@ inline Validation_report fail(Validation_report r, Error_code c, const std::stri
   return r;
 }
 
-// Union-find with path halving; used to count connected components.
+// Union-find with path halving: the connected components of a polygon soup, which has no
+// halfedge graph for Polygon_mesh_processing::connected_components().
 struct Union_find
 {
   std::vector<std::size_t> parent;
@@ -68,7 +71,9 @@ bool is_finite_point(const Point& p)
       && std::isfinite(CGAL::to_double(p.z()));
 }
 
-// Exact zero-area test on the double coordinates.
+// Exact zero-area test on the double coordinates, whatever the kernel: the weights and the
+// solvers work on doubles, so a face that rounding flattens is degenerate for them
+// (Polygon_mesh_processing::is_degenerate_triangle_face() tests the kernel's own values).
 template <typename Point>
 bool is_degenerate_triangle(const Point& a, const Point& b, const Point& c)
 {
@@ -367,11 +372,12 @@ Validation_report validate_triangle_mesh(const TriangleMesh& tm,
                                + std::to_string(degree(f, tm)) + " vertices");
     ++i;
   }
-  std::size_t boundary = 0;
-  for(halfedge_descriptor h : halfedges(tm))
-    if(is_border(h, tm)) ++boundary;
-  if(boundary > 0)
+  if(!CGAL::is_closed(tm))
+  {
+    std::size_t boundary = 0;
+    for(halfedge_descriptor h : halfedges(tm)) boundary += is_border(h, tm);
     return internal::fail(r, ERROR_BOUNDARY, std::to_string(boundary) + " border halfedges");
+  }
 
   // A vertex is manifold when circulating from halfedge(v) visits all its incoming halfedges.
   std::size_t incoming = 0, around = 0;
@@ -381,12 +387,9 @@ Validation_report validate_triangle_mesh(const TriangleMesh& tm,
     return internal::fail(r, ERROR_NON_MANIFOLD_VERTEX, std::to_string(incoming - around)
                              + " halfedges are not reached by circulating around their target");
 
-  auto fimap = get_initialized_face_index_map(tm);
-  internal::Union_find uf(r.faces);
-  for(halfedge_descriptor h : halfedges(tm))
-    uf.unite(get(fimap, face(h, tm)), get(fimap, face(opposite(h, tm), tm)));
-  std::size_t components = 0;
-  for(std::size_t k = 0; k < r.faces; ++k) if(uf.find(k) == k) ++components;
+  const std::size_t components = Polygon_mesh_processing::connected_components(
+    tm, get(CGAL::dynamic_face_property_t<std::size_t>(), tm),
+    CGAL::parameters::face_index_map(get_initialized_face_index_map(tm)));
   if(components > 1)
     return internal::fail(r, ERROR_MULTIPLE_COMPONENTS, std::to_string(components) + " components");
 

@@ -218,8 +218,9 @@ Optimization_report optimize_spherical_map(const TriangleMesh& tm, VertexIndexMa
 }
 
 // What `build()` of Conformal_optimizer does: Newton steps from the linear conformal map
-// (linear_conformal_map()); where that map has a face that is not positive, the coarse-to-fine
-// build of build_spherical_map() with the conformal energy on the input mesh, in the time left.
+// (linear_conformal_map()); where that map has a face that is not positive, or one the energy
+// cannot take (an area that rounds to 0), the coarse-to-fine build of build_spherical_map() with
+// the conformal energy on the input mesh, in the time left.
 template <typename LinearSolver, typename TriangleMesh, typename VertexIndexMap, typename VertexPointMap,
           typename VertexSphereMap>
 Optimization_report build_conformal_map(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm,
@@ -234,7 +235,9 @@ Optimization_report build_conformal_map(const TriangleMesh& tm, VertexIndexMap v
   if(linear_conformal_map(tm, vim, vpm, mesh, parallel, x))
   {
     run.report.from_linear_conformal_map = true;
-    return descend(run, tm, vim, vpm, spm, problem, energy, options, solver, parallel, x);
+    const Optimization_report descended =
+      descend(run, tm, vim, vpm, spm, problem, energy, options, solver, parallel, x);
+    if(descended.is_valid() || descended.cancelled) return descended;
   }
   Optimizer_options rest = options;
   rest.max_seconds = (std::max)(0., options.max_seconds - run.seconds());
