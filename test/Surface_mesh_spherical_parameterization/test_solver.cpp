@@ -693,11 +693,10 @@ int main()
     SMSP_CHECK(r.solver.levels.size() >= 5 && r.solver.levels.front().vertices == 4
                  && r.solver.levels.back().vertices == 2930,
                "multilevel spot: levels from the tetrahedron to the mesh");
-    // On spot, guarded Newton steps stop short on some levels with every weight type, and
-    // unguarded steps finish them (kept only when the level ends valid).
-    std::size_t unguarded = 0;
-    for(const SMSP::Level_report& l : r.solver.levels) unguarded += l.unguarded_finishes;
-    SMSP_CHECK(unguarded > 0, "multilevel spot " << SMSP::weight_type_name(w) << ": no unguarded finish kept");
+    // The input level is reported solved, whichever steps (guarded or not) finished it.
+    SMSP_CHECK(r.solver.levels.back().residual <= 1e-10,
+               "multilevel spot " << SMSP::weight_type_name(w) << ": input level residual "
+                                  << r.solver.levels.back().residual);
   }
 
   // Laplacian inverse iterations before Newton: used, counted per level, and still certified.
