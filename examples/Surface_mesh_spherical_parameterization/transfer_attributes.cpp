@@ -15,6 +15,57 @@
 
 namespace SMSP = CGAL::Surface_mesh_spherical_parameterization;
 
+// The values of A's vertices, in the property map "v:values": A's positions scaled to its
+// bounding box (as colors) without a table, else the table's rows.
+Mesh::Property_map<Mesh::Vertex_index, Eigen::VectorXd> attach_values(Mesh& mesh,
+                                                                 const std::vector<std::vector<double>>& table)
+{
+  auto values = mesh.add_property_map<Mesh::Vertex_index, Eigen::VectorXd>("v:values").first;
+  if(table.empty())
+  {
+    const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(mesh);
+    for(Mesh::Vertex_index v : vertices(mesh))
+    {
+      const K::Point_3& p = mesh.point(v);
+      values[v] = Eigen::Vector3d((p.x() - box.xmin()) / (box.xmax() - box.xmin()),
+                                  (p.y() - box.ymin()) / (box.ymax() - box.ymin()),
+                                  (p.z() - box.zmin()) / (box.zmax() - box.zmin()));
+    }
+  }
+  else
+    for(Mesh::Vertex_index v : vertices(mesh))
+      values[v] = Eigen::Map<const Eigen::VectorXd>(table[v.idx()].data(), Eigen::Index(table[v.idx()].size()));
+  return values;
+}
+
+// B with its transferred values as the PLY writer writes them: colors (columns == 0), or one
+// double property per column.
+Mesh mesh_with_values(const Mesh& b, Mesh::Property_map<Mesh::Vertex_index, Eigen::VectorXd> values,
+                      std::size_t columns)
+{
+  Mesh out = b;
+  auto copied_sphere = out.add_property_map<Mesh::Vertex_index, K::Point_3>("v:smsp_sphere").first;
+  auto copied_values = out.add_property_map<Mesh::Vertex_index, Eigen::VectorXd>("v:values").first;
+  out.remove_property_map(copied_sphere);
+  out.remove_property_map(copied_values);
+  if(columns == 0)
+  {
+    auto color = out.add_property_map<Mesh::Vertex_index, CGAL::IO::Color>("v:color").first;
+    for(Mesh::Vertex_index v : vertices(out))
+    {
+      const Eigen::Vector3d c = values[v].cwiseMax(0.).cwiseMin(1.) * 255 + Eigen::Vector3d::Constant(0.5);
+      color[v] = CGAL::IO::Color((unsigned char)c[0], (unsigned char)c[1], (unsigned char)c[2]);
+    }
+  }
+  else
+    for(std::size_t k = 0; k < columns; ++k)
+    {
+      auto column = out.add_property_map<Mesh::Vertex_index, double>("v:attribute_" + std::to_string(k)).first;
+      for(Mesh::Vertex_index v : vertices(out)) column[v] = values[v][Eigen::Index(k)];
+    }
+  return out;
+}
+
 int main(int argc, char** argv)
 {
   namespace po = boost::program_options;
@@ -38,7 +89,8 @@ int main(int argc, char** argv)
   Mapped_mesh a, b;
   std::vector<std::vector<double>> table;
   SMSP::Sphere_rotation rotation;
-  if(!check_writable(files[2], error) || !read_and_map(files[0], optimize, a, error) || (!attribute_file.empty() && !read_table(attribute_file, table, error))
+  if(!check_writable(files[2], error) || !read_and_map(files[0], optimize, a, error)
+     || (!attribute_file.empty() && !read_table(attribute_file, table, error))
      || !read_and_map(files[1], optimize, b, error) || !sphere_rotation(a, b, landmark_file, rotation, error))
   {
     std::cerr << error << std::endl;
@@ -51,21 +103,7 @@ int main(int argc, char** argv)
     return EXIT_FAILURE;
   }
 
-  auto values_a = a.mesh.add_property_map<Mesh::Vertex_index, Eigen::VectorXd>("v:values").first;
-  if(table.empty())
-  {
-    const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(a.mesh);
-    for(Mesh::Vertex_index v : vertices(a.mesh))
-    {
-      const K::Point_3& p = a.mesh.point(v);
-      values_a[v] = Eigen::Vector3d((p.x() - box.xmin()) / (box.xmax() - box.xmin()),
-                                    (p.y() - box.ymin()) / (box.ymax() - box.ymin()),
-                                    (p.z() - box.zmin()) / (box.zmax() - box.zmin()));
-    }
-  }
-  else
-    for(Mesh::Vertex_index v : vertices(a.mesh))
-      values_a[v] = Eigen::Map<const Eigen::VectorXd>(table[v.idx()].data(), Eigen::Index(table[v.idx()].size()));
+  const auto values_a = attach_values(a.mesh, table);
   auto values_b = b.mesh.add_property_map<Mesh::Vertex_index, Eigen::VectorXd>("v:values").first;
   const SMSP::Error_code transferred =
     SMSP::transfer_attribute(a.mesh, a.sphere, values_a, b.mesh, b.sphere, rotation, values_b);
@@ -75,27 +113,7 @@ int main(int argc, char** argv)
     return EXIT_FAILURE;
   }
 
-  // B with the values, as the PLY writer writes them: colors, or one double property per column.
-  Mesh out = b.mesh;
-  auto copied_sphere = out.add_property_map<Mesh::Vertex_index, K::Point_3>("v:smsp_sphere").first;
-  auto copied_values = out.add_property_map<Mesh::Vertex_index, Eigen::VectorXd>("v:values").first;
-  out.remove_property_map(copied_sphere);
-  out.remove_property_map(copied_values);
-  if(table.empty())
-  {
-    auto color = out.add_property_map<Mesh::Vertex_index, CGAL::IO::Color>("v:color").first;
-    for(Mesh::Vertex_index v : vertices(out))
-    {
-      const Eigen::Vector3d c = values_b[v].cwiseMax(0.).cwiseMin(1.) * 255 + Eigen::Vector3d::Constant(0.5);
-      color[v] = CGAL::IO::Color((unsigned char)c[0], (unsigned char)c[1], (unsigned char)c[2]);
-    }
-  }
-  else
-    for(std::size_t k = 0; k < table[0].size(); ++k)
-    {
-      auto column = out.add_property_map<Mesh::Vertex_index, double>("v:attribute_" + std::to_string(k)).first;
-      for(Mesh::Vertex_index v : vertices(out)) column[v] = values_b[v][Eigen::Index(k)];
-    }
+  const Mesh out = mesh_with_values(b.mesh, values_b, table.empty() ? 0 : table[0].size());
   if(!write_replacing(files[2], [&](const std::string& file) {
        return CGAL::IO::write_PLY(file, out, CGAL::parameters::stream_precision(17));
      }))

@@ -307,7 +307,7 @@ Parameterization_result build_or_solve(Optimizer optimizer, TriangleMesh& tm, Ve
 ///   \cgalParamNBegin{nonlinear_solver}
 ///     \cgalParamDescription{the solver of the 4n equations}
 ///     \cgalParamType{a model of `SphericalNonlinearSolver`}
-///     \cgalParamDefault{`Multilevel_solver<>`, which certified every development mesh with every weight;
+///     \cgalParamDefault{`Multilevel_solver<>`, the most robust of the two (coarse to fine from the tetrahedron);
 ///       `Relaxation_Newton_solver<>` starts from the `initializer`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{tolerance}

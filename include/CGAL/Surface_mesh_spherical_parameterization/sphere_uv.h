@@ -393,8 +393,7 @@ std::string uv_message(const TriangleMesh& tm, Uv_layout layout, const Uv_report
 /// that are not positive is in the report. The cube layout has none (up to the rounding of the
 /// coordinates to doubles, which the check would count). The equirectangular layout bends the
 /// arcs of great circles, and inverts the uv triangle of a spherical triangle that is a long
-/// sliver (on the area-preserving maps of the development meshes, up to one face in a thousand);
-/// by default its poles are chosen among 43 axes for the fewest.
+/// sliver; by default its poles are chosen among 43 axes for the fewest.
 ///
 /// The status is `ERROR_NOT_BIJECTIVE` if the exact certificate rejects `spm`, and
 /// `ERROR_INVALID_PARAMETER` if the pole vertices are equal or share a face, or a face reaches

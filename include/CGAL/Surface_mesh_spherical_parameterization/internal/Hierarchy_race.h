@@ -24,6 +24,10 @@ namespace internal {
 class Hierarchy_race
 {
 public:
+  // Seconds between two checks of whether a solve has lost: short against a solve, long
+  // against the cost of a check.
+  static constexpr double race_interval = 0.1;
+
   explicit Hierarchy_race(const Solver_options& options) : m_options(options) {}
 
   void add_work(int k, double work) { m_work[k].store(m_work[k].load() + work); }
@@ -40,13 +44,14 @@ public:
   void cancel() { m_cancelled.store(true); }
 
   // The options of solve k: the limits of both, and a progress callback that ends solve k
-  // when it has lost (the fallback solvers check nothing else), called about every 0.1 s; it
+  // when it has lost (the fallback solvers check nothing else), called often enough that the
+  // loser stops soon after the winner is certified (`race_interval`); it
   // passes the user's callback, at the user's interval and one call at a time, the counts of
   // both solves and the lower of their residuals; if that returns false, both stop.
   Solver_options options(int k)
   {
     Solver_options o = m_options;
-    o.progress_interval = (std::min)(m_options.progress_interval, 0.1);
+    o.progress_interval = (std::min)(m_options.progress_interval, race_interval);
     o.progress = [this, k](const Solver_progress& p) {
       if(lost(k)) return false;
       if(!m_options.progress) return true;
