@@ -16,6 +16,62 @@
 
 namespace SMSP = CGAL::Surface_mesh_spherical_parameterization;
 
+// B moved and scaled onto A's centroid and root mean square size, so that meshes of other
+// units morph into each other's shape, not size.
+void align_size(const Mesh& on_a, Mesh& on_b)
+{
+  auto centre_and_size = [](const Mesh& m, Eigen::Vector3d& centre) {
+    centre.setZero();
+    for(Mesh::Vertex_index v : vertices(m)) centre += Eigen::Vector3d(m.point(v).x(), m.point(v).y(), m.point(v).z());
+    centre /= double(m.number_of_vertices());
+    double sum = 0;
+    for(Mesh::Vertex_index v : vertices(m))
+      sum += (Eigen::Vector3d(m.point(v).x(), m.point(v).y(), m.point(v).z()) - centre).squaredNorm();
+    return std::sqrt(sum / double(m.number_of_vertices()));
+  };
+  Eigen::Vector3d centre_a, centre_b;
+  const double size_a = centre_and_size(on_a, centre_a), size_b = centre_and_size(on_b, centre_b);
+  for(Mesh::Vertex_index v : vertices(on_b))
+  {
+    const Eigen::Vector3d p =
+      centre_a + (Eigen::Vector3d(on_b.point(v).x(), on_b.point(v).y(), on_b.point(v).z()) - centre_b) * (size_a / size_b);
+    on_b.point(v) = K::Point_3(p.x(), p.y(), p.z());
+  }
+}
+
+// The scene of one frame seen by `camera` (the frames' common bounding sphere at `centre`,
+// `radius`), each corner colored by its direction on the sphere `sampling`.
+Scene frame_scene(const Mesh& frame, const Mesh& sampling, const Eigen::Matrix3d& camera, const Eigen::Vector3d& centre,
+                  double radius)
+{
+  Scene scene;
+  for(Mesh::Vertex_index v : vertices(frame))
+  {
+    const Eigen::Vector3d p(frame.point(v).x(), frame.point(v).y(), frame.point(v).z());
+    scene.position.push_back(camera * (p - centre) / radius);
+    scene.normal.push_back(Eigen::Vector3d::Zero());
+  }
+  for(Mesh::Face_index f : faces(frame))
+  {
+    std::array<std::size_t, 3> t3;
+    std::array<Eigen::Vector3d, 3> colors;
+    int k = 0;
+    for(Mesh::Vertex_index v : vertices_around_face(halfedge(f, frame), frame))
+    {
+      const K::Point_3& d = sampling.point(v);
+      colors[k] = Eigen::Vector3d(0.5 + 0.4 * d.x(), 0.5 + 0.4 * d.y(), 0.5 + 0.4 * d.z());
+      t3[k++] = v.idx();
+    }
+    const Eigen::Vector3d n =
+      (scene.position[t3[1]] - scene.position[t3[0]]).cross(scene.position[t3[2]] - scene.position[t3[0]]);
+    for(std::size_t v : t3) scene.normal[v] += n;
+    scene.faces.push_back(t3);
+    scene.corner_color.push_back(colors);
+  }
+  for(auto& n : scene.normal) n.normalize();
+  return scene;
+}
+
 int main(int argc, char** argv)
 {
   namespace po = boost::program_options;
@@ -73,25 +129,7 @@ int main(int argc, char** argv)
     return EXIT_FAILURE;
   }
 
-  // B moved and scaled onto A's centroid and root mean square size, so that meshes of other
-  // units morph into each other's shape, not size.
-  auto centre_and_size = [](const Mesh& m, Eigen::Vector3d& centre) {
-    centre.setZero();
-    for(Mesh::Vertex_index v : vertices(m)) centre += Eigen::Vector3d(m.point(v).x(), m.point(v).y(), m.point(v).z());
-    centre /= double(m.number_of_vertices());
-    double sum = 0;
-    for(Mesh::Vertex_index v : vertices(m))
-      sum += (Eigen::Vector3d(m.point(v).x(), m.point(v).y(), m.point(v).z()) - centre).squaredNorm();
-    return std::sqrt(sum / double(m.number_of_vertices()));
-  };
-  Eigen::Vector3d centre_a, centre_b;
-  const double size_a = centre_and_size(on_a, centre_a), size_b = centre_and_size(on_b, centre_b);
-  for(Mesh::Vertex_index v : vertices(on_b))
-  {
-    const Eigen::Vector3d p =
-      centre_a + (Eigen::Vector3d(on_b.point(v).x(), on_b.point(v).y(), on_b.point(v).z()) - centre_b) * (size_a / size_b);
-    on_b.point(v) = K::Point_3(p.x(), p.y(), p.z());
-  }
+  align_size(on_a, on_b);
 
   // The frames, and their pictures side by side (one camera for all).
   Eigen::Vector3d low = Eigen::Vector3d::Constant(HUGE_VAL), high = -low;
@@ -110,32 +148,9 @@ int main(int argc, char** argv)
   for(std::size_t i = 0; i < frames; ++i)
   {
     const double t = double(i) / double(frames - 1);
-    Scene scene;
     for(Mesh::Vertex_index v : vertices(frame))
-    {
       frame.point(v) = CGAL::barycenter(on_a.point(v), 1 - t, on_b.point(v), t);
-      const Eigen::Vector3d p(frame.point(v).x(), frame.point(v).y(), frame.point(v).z());
-      scene.position.push_back(camera * (p - centre) / radius);
-      scene.normal.push_back(Eigen::Vector3d::Zero());
-    }
-    for(Mesh::Face_index f : faces(frame))
-    {
-      std::array<std::size_t, 3> t3;
-      std::array<Eigen::Vector3d, 3> colors;
-      int k = 0;
-      for(Mesh::Vertex_index v : vertices_around_face(halfedge(f, frame), frame))
-      {
-        const K::Point_3& d = sampling.point(v);
-        colors[k] = Eigen::Vector3d(0.5 + 0.4 * d.x(), 0.5 + 0.4 * d.y(), 0.5 + 0.4 * d.z());
-        t3[k++] = v.idx();
-      }
-      const Eigen::Vector3d n =
-        (scene.position[t3[1]] - scene.position[t3[0]]).cross(scene.position[t3[2]] - scene.position[t3[0]]);
-      for(std::size_t v : t3) scene.normal[v] += n;
-      scene.faces.push_back(t3);
-      scene.corner_color.push_back(colors);
-    }
-    for(auto& n : scene.normal) n.normalize();
+    const Scene scene = frame_scene(frame, sampling, camera, centre, radius);
     rasterize(scene, strip, int(i), panel);
     char name[32];
     std::snprintf(name, sizeof(name), "/frame_%03zu.off", i);
