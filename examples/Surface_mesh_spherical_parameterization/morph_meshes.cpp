@@ -16,6 +16,23 @@
 
 namespace SMSP = CGAL::Surface_mesh_spherical_parameterization;
 
+// The common resampling of A and B: direction d of `sampling` on A, rotation.apply(d) on B.
+bool resample_both(const Mapped_mesh& a, const Mapped_mesh& b, const SMSP::Sphere_rotation& rotation,
+                   const Mesh& sampling, Mesh& on_a, Mesh& on_b, std::string& error)
+{
+  Mesh sampling_b = sampling;
+  for(Mesh::Vertex_index v : vertices(sampling_b))
+  {
+    const K::Point_3& p = sampling.point(v);
+    const std::array<double, 3> r = rotation.apply({{p.x(), p.y(), p.z()}});
+    sampling_b.point(v) = K::Point_3(r[0], r[1], r[2]);
+  }
+  const SMSP::Resampling_report ra = SMSP::resample_on_sphere(a.mesh, a.sphere, sampling, on_a);
+  const SMSP::Resampling_report rb = SMSP::resample_on_sphere(b.mesh, b.sphere, sampling_b, on_b);
+  error = ra.is_valid() ? rb.message : ra.message;
+  return ra.is_valid() && rb.is_valid();
+}
+
 // B moved and scaled onto A's centroid and root mean square size, so that meshes of other
 // units morph into each other's shape, not size.
 void align_size(const Mesh& on_a, Mesh& on_b)
@@ -111,21 +128,11 @@ int main(int argc, char** argv)
     return EXIT_FAILURE;
   }
 
-  // The common resampling: direction d on A, rotation.apply(d) on B.
-  Mesh sampling, sampling_b, on_a, on_b;
+  Mesh sampling, on_a, on_b;
   SMSP::make_icosphere(level, sampling);
-  sampling_b = sampling;
-  for(Mesh::Vertex_index v : vertices(sampling_b))
+  if(!resample_both(a, b, rotation, sampling, on_a, on_b, error))
   {
-    const K::Point_3& p = sampling.point(v);
-    const std::array<double, 3> r = rotation.apply({{p.x(), p.y(), p.z()}});
-    sampling_b.point(v) = K::Point_3(r[0], r[1], r[2]);
-  }
-  const SMSP::Resampling_report ra = SMSP::resample_on_sphere(a.mesh, a.sphere, sampling, on_a);
-  const SMSP::Resampling_report rb = SMSP::resample_on_sphere(b.mesh, b.sphere, sampling_b, on_b);
-  if(!ra.is_valid() || !rb.is_valid())
-  {
-    std::cerr << "resampling: " << (ra.is_valid() ? rb.message : ra.message) << std::endl;
+    std::cerr << "resampling: " << error << std::endl;
     return EXIT_FAILURE;
   }
 
