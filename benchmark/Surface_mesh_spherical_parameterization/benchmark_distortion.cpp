@@ -49,6 +49,31 @@ std::string verdict(const SMSP::Parameterization_result& r, double max_seconds)
   return r.message;
 }
 
+// The .off files of `shared` of at most `max_vertices` vertices, smallest first; the bundled
+// meshes if `shared` is absent.
+std::vector<std::string> default_meshes(const std::string& shared, std::size_t max_vertices)
+{
+  std::vector<std::string> files;
+  std::error_code error;
+  if(std::filesystem::is_directory(shared, error))
+  {
+    std::vector<std::pair<std::size_t, std::string>> sized;
+    for(const auto& entry : std::filesystem::directory_iterator(shared, error))
+      if(entry.path().extension() == ".off") sized.emplace_back(header_vertices(entry.path().string()), entry.path().string());
+    std::sort(sized.begin(), sized.end());
+    for(const auto& s : sized)
+      if(s.first <= max_vertices) files.push_back(s.second);
+      else std::cout << "NOTICE: skipping " << s.second << " (" << s.first << " vertices > " << max_vertices << ")\n";
+  }
+  else
+  {
+    std::cout << "NOTICE: " << shared << " not found; using the bundled meshes\n";
+    for(const char* m : {"dragknob", "spot"})
+      files.push_back(std::string("examples/Surface_mesh_spherical_parameterization/data/") + m + ".off");
+  }
+  return files;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -72,26 +97,7 @@ int main(int argc, char** argv)
   }
   if(vm.count("help")) { std::cout << visible << "\n"; return 0; }
 
-  if(files.empty())
-  {
-    std::error_code error;
-    if(std::filesystem::is_directory(shared, error))
-    {
-      std::vector<std::pair<std::size_t, std::string>> sized;
-      for(const auto& entry : std::filesystem::directory_iterator(shared, error))
-        if(entry.path().extension() == ".off") sized.emplace_back(header_vertices(entry.path().string()), entry.path().string());
-      std::sort(sized.begin(), sized.end());
-      for(const auto& s : sized)
-        if(s.first <= max_vertices) files.push_back(s.second);
-        else std::cout << "NOTICE: skipping " << s.second << " (" << s.first << " vertices > " << max_vertices << ")\n";
-    }
-    else
-    {
-      std::cout << "NOTICE: " << shared << " not found; using the bundled meshes\n";
-      for(const char* m : {"dragknob", "spot"})
-        files.push_back(std::string("examples/Surface_mesh_spherical_parameterization/data/") + m + ".off");
-    }
-  }
+  if(files.empty()) files = default_meshes(shared, max_vertices);
 
   struct Method { const char* name; SMSP::Method method; SMSP::Weight_type weights; };
   const Method methods[] = {{"tutte", SMSP::Method::NULLSPACE, SMSP::Weight_type::TUTTE},
