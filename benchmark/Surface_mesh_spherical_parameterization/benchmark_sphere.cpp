@@ -17,11 +17,11 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/surface_mesh_spherical_parameterization.h>
 #include "../../examples/Surface_mesh_spherical_parameterization/program_support.h"
 #include "linear_conformal_step.h"
+#include "loop_series.h"
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
@@ -287,17 +287,9 @@ int main(int argc, char** argv)
   std::vector<std::string> subdivided;  // written to the temporary directory, removed at the end
   if(loops > 0)
   {
-    Mesh mesh;
-    if(!SMSP::IO::read_triangle_mesh(files.front(), mesh).is_valid()) { std::cerr << "cannot read " << files.front() << std::endl; return EXIT_FAILURE; }
-    for(int k = 1; k <= loops; ++k)
-    {
-      CGAL::Subdivision_method_3::Loop_subdivision(mesh, CGAL::parameters::number_of_iterations(1));
-      const std::string out = (std::filesystem::temp_directory_path()
-                               / ("loop" + std::to_string(k) + "_" + base_name(files.front()))).string();
-      CGAL::IO::write_polygon_mesh(out, mesh, CGAL::parameters::stream_precision(17));
-      files.push_back(out);
-      subdivided.push_back(out);
-    }
+    subdivided = loop_series<K::Point_3>(files.front(), loops);
+    if(subdivided.empty()) { std::cerr << "cannot read " << files.front() << std::endl; return EXIT_FAILURE; }
+    files.insert(files.end(), subdivided.begin(), subdivided.end());
   }
   auto split = [](const std::string& list) {
     std::vector<std::string> items;
@@ -336,19 +328,11 @@ int main(int argc, char** argv)
     std::cout << "\nWhere the runs that did not converge stopped (the residual's region on the input mesh, the map's shortest edges):\n";
     for(const std::string& d : diagnoses) std::cout << "- " << d << "\n";
   }
-  for(const std::string& f : subdivided) std::remove(f.c_str());
+  remove_files(subdivided);
   if(series.size() >= 2)
   {
-    // Least-squares slope of log(total time) over log(vertices).
-    double mx = 0, my = 0, sxy = 0, sxx = 0;
-    for(const auto& p : series) { mx += std::log(p.first) / series.size(); my += std::log(p.second) / series.size(); }
-    for(const auto& p : series)
-    {
-      sxy += (std::log(p.first) - mx) * (std::log(p.second) - my);
-      sxx += CGAL::square(std::log(p.first) - mx);
-    }
     std::cout << "growth exponent of the total time over the Loop series (" << weights.front() << ", " << series.size()
-              << " meshes, least squares): " << std::setprecision(3) << sxy / sxx
+              << " meshes, least squares): " << std::setprecision(3) << growth_exponent(series)
               << (series_certified ? "" : " -- not a measure of the solver's growth: some runs were not certified (time limit)")
               << std::endl;
   }

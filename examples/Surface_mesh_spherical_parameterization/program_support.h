@@ -71,7 +71,10 @@ double bounding_box_diagonal(const TriangleMesh& mesh)
 inline std::string fixed(double x, int digits)
 {
   char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), x >= 1e5 ? "%.2g" : "%.*f", digits, x);
+  if(x >= 1e5)
+    std::snprintf(buffer, sizeof(buffer), "%.2g", x);
+  else
+    std::snprintf(buffer, sizeof(buffer), "%.*f", digits, x);
   return buffer;
 }
 

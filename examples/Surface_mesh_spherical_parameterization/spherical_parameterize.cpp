@@ -27,6 +27,7 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <sys/resource.h>
@@ -311,6 +312,7 @@ json result_json(const Mesh& mesh, const SMSP::Parameterization_result& r, const
   report["message"] = r.message;
   report["vertices"] = num_vertices(mesh);
   report["faces"] = num_faces(mesh);
+  report["threads"] = SMSP::Thread_limit::available();
   report["weights_replaced"] = r.weights.replaced;
   report["weights_floor"] = r.weights.floor;
   report["returned_map"] = returned_map_name(r.returned_map);
@@ -509,6 +511,7 @@ int run(int argc, char** argv)
   std::string report_file, output_dir, list_file;
   std::vector<std::string> files;
   bool verify_mode = false;
+  int threads = 0;
   po::options_description visible("spherical_parameterize [options] INPUT OUTPUT\n"
                                   "spherical_parameterize [options] --output-dir DIR [--list FILE] [INPUT...]\n"
                                   "spherical_parameterize --verify MESH SPHERE\n\n"
@@ -546,6 +549,8 @@ int run(int argc, char** argv)
     ("max-memory", po::value<double>(&memory_limit_mb)->default_value(default_memory_limit_mb(), "3/4 of the RAM"),
      "memory limit in MB (0: none): a mesh whose estimate exceeds it is refused before it is read, and an "
      "allocation past it ends the run with a message")
+    ("threads", po::value<int>(&threads)->default_value(0, "0: all cores"),
+     "the most threads to use; the map is the same on any number")
     ("write-uncertified", po::value<std::string>(&settings.uncertified_file),
      "if the map is not certified, write its last iterate to this file (OUTPUT holds certified maps only)")
     ("quiet,q", po::bool_switch(&settings.quiet), "no progress output");
@@ -561,6 +566,9 @@ int run(int argc, char** argv)
   if(!wrong.empty()) return fail(wrong);
   if(!vm["conformal-weight"].defaulted() && settings.optimize_name != "area")
     return fail("--conformal-weight applies to --optimize area only");
+  if(threads < 0) return fail("--threads must be 0 (all cores) or more");
+  std::optional<SMSP::Thread_limit> thread_limit;
+  if(threads > 0) thread_limit.emplace(threads);
   if(!list_file.empty() && !read_list(list_file, files)) return fail("cannot read the list " + list_file);
   if(batch && !settings.uncertified_file.empty()) return fail("--write-uncertified takes one INPUT, not --output-dir");
   // Every output checked before the work.

@@ -25,6 +25,7 @@
 #include <CGAL/Surface_mesh_spherical_parameterization/Solver_report.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Sphere_point_location.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Stereographic_initializer.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/Thread_limit.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/Two_hemispheres_initializer.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/distortion.h>
 #include <CGAL/Surface_mesh_spherical_parameterization/make_icosphere.h>

@@ -444,22 +444,27 @@ int main()
                "spot, the build stopped: the nullspace map: " << solved.message);
   }
 
-  // On one thread or two, the same map to the bit: on two, spot's 5,856 faces and the larger
-  // rounds of re-inserted vertices are split between the threads.
+  // On 1, 2 or 5 threads, the same map to the bit: spot's 5,856 faces are cut into chunks, and
+  // the larger rounds of re-inserted vertices into batches, whatever the threads.
   {
     Mesh m = read("data/spot.off");
-    auto two = m.add_property_map<V, Point_3>("v:two").first;
-    auto one = m.add_property_map<V, Point_3>("v:one").first;
-    SMSP_CHECK(nullspace_map(m, two), "spot: nullspace map");
-    for(V v : vertices(m)) one[v] = two[v];
-    const SMSP::Optimization_report r2 = SMSP::Area_preserving_optimizer<CGAL::Default, CGAL::Parallel_tag>().optimize(
-      m, get(CGAL::vertex_index, m), m.points(), two);
-    const SMSP::Optimization_report r1 = SMSP::Area_preserving_optimizer<CGAL::Default, CGAL::Sequential_tag>().optimize(
-      m, get(CGAL::vertex_index, m), m.points(), one);
-    std::size_t different = 0;
-    for(V v : vertices(m)) different += one[v] != two[v];
-    SMSP_CHECK(r1.is_valid() && r2.is_valid() && r1.iterations == r2.iterations && different == 0,
-               "spot: the same map on one thread and two (" << different << " vertices differ)");
+    auto reference = m.add_property_map<V, Point_3>("v:one").first;
+    const SMSP::Optimization_report r1 = SMSP::Area_preserving_optimizer<CGAL::Default, CGAL::Sequential_tag>().build(
+      m, get(CGAL::vertex_index, m), m.points(), reference);
+    SMSP_CHECK(r1.is_valid(), "spot: the build on one thread: " << SMSP::get_error_message(r1.status));
+    for(int threads : {1, 2, 5})
+    {
+      SMSP::Thread_limit limit(threads);
+      SMSP_CHECK(SMSP::Thread_limit::available() == threads, "Thread_limit: " << threads << " threads available");
+      auto spm = m.add_property_map<V, Point_3>("v:threads").first;
+      const SMSP::Optimization_report r = SMSP::Area_preserving_optimizer<>().build(
+        m, get(CGAL::vertex_index, m), m.points(), spm);
+      std::size_t different = 0;
+      for(V v : vertices(m)) different += spm[v] != reference[v];
+      SMSP_CHECK(r.is_valid() && r.iterations == r1.iterations && r.level_iterations == r1.level_iterations && different == 0,
+                 "spot: the same map on " << threads << " threads as on one (" << different << " vertices differ)");
+      m.remove_property_map(spm);
+    }
   }
 
   // A tube 10 circumferences long: its nullspace map would shrink the far end by about

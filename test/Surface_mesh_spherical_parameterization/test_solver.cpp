@@ -471,7 +471,7 @@ static void test_block_ldlt()
   std::cout << "Block_LDLT: largest relative difference to dense LU " << worst << std::endl;
 
   // A grid of 120 x 120 vertices, 2 unknowns each, minus the Laplacian shifted to be
-  // indefinite: large enough for two threads (where the machine has two cores); the solution
+  // indefinite: large enough to be factored in tasks on several threads; the solution
   // is SimplicialLDLT's.
   {
     const int side = 120, n = side * side;
@@ -499,27 +499,36 @@ static void test_block_ldlt()
     Eigen::SimplicialLDLT<Sparse> scalar(A);
     const Eigen::VectorXd y = scalar.solve(b);
     const double difference = ldlt.info() == Eigen::Success ? (ldlt.solve(b) - y).norm() / y.norm() : 1.;
-    std::cout << "Block_LDLT: grid of " << n << " vertices, " << ldlt.rows_on_second_thread()
-              << " block rows on a second thread, relative difference to SimplicialLDLT " << difference << std::endl;
+    std::cout << "Block_LDLT: grid of " << n << " vertices, " << ldlt.number_of_tasks()
+              << " tasks for the threads, relative difference to SimplicialLDLT " << difference << std::endl;
     SMSP_CHECK(scalar.info() == Eigen::Success && difference <= 1e-9, "Block_LDLT: grid, relative difference " << difference);
-    SMSP_CHECK(std::thread::hardware_concurrency() < 2 || ldlt.rows_on_second_thread() > 0,
-               "Block_LDLT: the grid is factored on two threads");
-    // The supernodes and the order of the sums do not depend on the threads: the same bits.
-    SMSP::Block_LDLT one_thread;
-    one_thread.parallel_blocks() = 2 * n;
+    SMSP_CHECK(ldlt.number_of_tasks() > 1, "Block_LDLT: the grid is cut into tasks for the threads");
+    // The supernodes and the order of the sums do not depend on the threads: the same bits on
+    // 1, 2 or 5 threads, and with the Sequential_tag.
+    Eigen::VectorXd on_one_thread;
+    for(int threads : {1, 2, 5})
+    {
+      SMSP::Thread_limit limit(threads);
+      ldlt.factorize(A);
+      const Eigen::VectorXd solution = ldlt.solve(b);
+      if(threads == 1) on_one_thread = solution;
+      SMSP_CHECK(ldlt.info() == Eigen::Success && solution == on_one_thread,
+                 "Block_LDLT: grid, the same solution on " << threads << " threads as on one");
+    }
+    SMSP::Block_LDLT one_thread{CGAL::Sequential_tag()};
     one_thread.nested_dissection_blocks() = n + 1;
     one_thread.analyzePattern(A);
     one_thread.factorize(A);
-    SMSP_CHECK(one_thread.rows_on_second_thread() == 0 && one_thread.info() == Eigen::Success
-               && one_thread.solve(b) == ldlt.solve(b), "Block_LDLT: grid, the same solution on one thread");
+    SMSP_CHECK(one_thread.number_of_tasks() == 0 && one_thread.info() == Eigen::Success
+               && one_thread.solve(b) == on_one_thread, "Block_LDLT: grid, the same solution with the Sequential_tag");
 #ifdef CGAL_METIS_ENABLED
     SMSP::Block_LDLT nested;
     nested.nested_dissection_blocks() = n;
     nested.analyzePattern(A);
     nested.factorize(A);
     const double nested_difference = nested.info() == Eigen::Success ? (nested.solve(b) - y).norm() / y.norm() : 1.;
-    std::cout << "Block_LDLT: grid ordered by nested dissection, " << nested.rows_on_second_thread()
-              << " block rows on a second thread, relative difference to SimplicialLDLT " << nested_difference
+    std::cout << "Block_LDLT: grid ordered by nested dissection, " << nested.number_of_tasks()
+              << " tasks for the threads, relative difference to SimplicialLDLT " << nested_difference
               << std::endl;
     SMSP_CHECK(nested.nested_dissection() && nested_difference <= 1e-9,
                "Block_LDLT: grid, nested dissection, relative difference " << nested_difference);

@@ -37,11 +37,10 @@ namespace Surface_mesh_spherical_parameterization {
 ///         symmetric positive definite systems; `%Default` is
 ///         `Eigen_pattern_reusing_solver_traits<Block_LDLT>`
 /// \tparam ConcurrencyTag `CGAL::Parallel_tag` (default): on levels of at least 4,096 faces,
-///         each Newton step assembles its system and evaluates its trial steps on two threads,
-///         the re-inserted vertices of a round move on two threads, and `Block_LDLT` factors
-///         large matrices on two threads, where the machine has two cores;
-///         `CGAL::Sequential_tag`: everything on one thread. The map is the same to the bit
-///         either way.
+///         the Newton steps (assembly, trial steps, exact tests), the moves of re-inserted
+///         vertices and `Block_LDLT`'s factorizations run on the threads that `Thread_limit`
+///         allows (all cores by default); `CGAL::Sequential_tag`: everything on one thread. The
+///         map is the same to the bit on any number of threads.
 ///
 /// \cgalModels `SphericalMapOptimizer`
 template <typename SparseLinearAlgebraTraits_d = CGAL::Default, typename ConcurrencyTag = CGAL::Parallel_tag>

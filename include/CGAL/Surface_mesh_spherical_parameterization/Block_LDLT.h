@@ -8,6 +8,8 @@
 
 /// \file Block_LDLT.h
 
+#include <CGAL/Surface_mesh_spherical_parameterization/internal/parallel_tasks.h>
+
 #include <CGAL/tags.h>
 
 #include <Eigen/Core>
@@ -23,7 +25,6 @@
 #include <cstddef>
 #include <iterator>
 #include <limits>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -43,8 +44,9 @@ namespace Surface_mesh_spherical_parameterization {
 /// with 2x2 pivots: each panel is updated by its descendants and factored with Eigen's dense
 /// matrix products. No pivoting: the factorization fails (`Eigen::NumericalIssue`) on a
 /// singular or non-finite pivot block. The lower triangle of the matrix is read. Matrices of at
-/// least 10,000 blocks are factored on two threads where the machine has two cores, with the
-/// same result to the bit as on one.
+/// least 10,000 blocks are factored on the threads that `Thread_limit` allows (all cores by
+/// default), subtrees of the elimination tree in parallel, with the same result to the bit as
+/// on one thread.
 ///
 /// Compiled with METIS (`CGAL_METIS_ENABLED`, which linking `CGAL::METIS_support` defines),
 /// block graphs of at least `nested_dissection_blocks()` blocks are ordered by METIS's nested
@@ -88,26 +90,21 @@ public:
     m_info = numeric() ? Eigen::Success : Eigen::NumericalIssue;
   }
 
-  /// the number of block rows that the last analysis gave to a second thread: matrices of at
-  /// least 10,000 blocks are factored on two threads where the machine has two cores, two
-  /// sets of subtrees of the elimination tree at once, then the rows above them (0: one thread).
-  std::size_t rows_on_second_thread() const
-  {
-    std::size_t rows = 0;
-    if(two_threads())
-      for(Index S : m_supernode_schedule[1]) rows += width(S);
-    return rows;
-  }
+  /// the number of tasks into which the last analysis cut the factorization, for the threads:
+  /// subtrees of the elimination tree, each factored whole, and the supernodes above them (0
+  /// for matrices of fewer than `parallel_blocks()` blocks, factored on one thread). The tasks
+  /// do not depend on the number of threads.
+  std::size_t number_of_tasks() const { return m_task_parent.size(); }
 
-  /// factors large matrices on two threads where the machine has two cores.
+  /// factors large matrices on the threads available (see `Thread_limit`).
   Block_LDLT() = default;
   /// the same as the default constructor.
   explicit Block_LDLT(CGAL::Parallel_tag) {}
   /// factors every matrix on one thread (the factor is the same to the bit).
   explicit Block_LDLT(CGAL::Sequential_tag) : m_parallel_blocks((std::numeric_limits<int>::max)()) {}
 
-  /// the number of blocks from which a matrix is factored on two threads where the machine has
-  /// two cores; 10,000 by default, to read or change before `analyzePattern()`.
+  /// the number of blocks from which a matrix is factored on several threads; 10,000 by
+  /// default, to read or change before `analyzePattern()`.
   int& parallel_blocks() { return m_parallel_blocks; }
 
   /// the number of blocks from which a block graph is ordered by METIS's nested dissection
@@ -430,78 +427,13 @@ private:
     });
     m_pivot.resize(nb);
     m_pivot_inverse.resize(nb);
-    schedule();
     supernodes();
+    schedule();
   }
 
-  // Splits the columns for two threads: two sets of disjoint subtrees of the elimination tree,
-  // of about equal work, and the columns above them (m_owner: 0, 1, or 2 above), factored after
-  // them. A column only reads its descendants, so the two sets do not meet. The work of a
-  // column is taken as the square of its count. The split does not depend on the threads used
-  // (see numeric()), so neither does the factor.
-  void schedule()
-  {
-    const Index nb = static_cast<Index>(m_first.size());
-    m_owner.assign(nb, 2);
-    std::vector<double> work(nb);
-    for(Index i = 0; i < nb; ++i) work[i] = double(m_col_count[i] + 1) * double(m_col_count[i] + 1);
-    std::vector<double> subtree = work;
-    std::vector<std::vector<Index> > children(nb);
-    std::vector<Index> roots;
-    for(Index i = 0; i < nb; ++i)
-      if(m_parent[i] >= 0)
-      {
-        subtree[m_parent[i]] += subtree[i];
-        children[m_parent[i]].push_back(i);
-      }
-      else
-        roots.push_back(i);
-    double total = 0;
-    for(Index r : roots) total += subtree[r];
-    // Subtrees are split off from the root down, the heaviest first, until the rows above them
-    // would take half the work; kept is the frontier with the least estimated time: the rows
-    // above plus the larger half of the frontier, at least its heaviest subtree.
-    std::vector<Index> frontier = roots, best_frontier = roots;
-    double above = 0, best = total, rest = total;  // rest: the work of the frontier
-    while(!frontier.empty() && above < 0.5 * total)
-    {
-      auto heaviest = std::max_element(frontier.begin(), frontier.end(),
-                                       [&](Index u, Index v) { return subtree[u] < subtree[v]; });
-      const Index r = *heaviest;
-      *heaviest = frontier.back();
-      frontier.pop_back();
-      above += work[r];
-      rest -= work[r];
-      frontier.insert(frontier.end(), children[r].begin(), children[r].end());
-      double largest = 0;
-      for(Index u : frontier) largest = (std::max)(largest, subtree[u]);
-      const double estimate = above + (std::max)(0.5 * rest, largest);
-      if(estimate < best)
-      {
-        best = estimate;
-        best_frontier = frontier;
-      }
-    }
-    if(best > 0.9 * total) return;
-    // Greedy split of the kept frontier into two sets, the heaviest subtrees first.
-    std::vector<char>& owner = m_owner;
-    std::sort(best_frontier.begin(), best_frontier.end(), [&](Index u, Index v) { return subtree[u] > subtree[v]; });
-    double bin[2] = {0, 0};
-    for(Index r : best_frontier)
-    {
-      const int b = bin[0] <= bin[1] ? 0 : 1;
-      bin[b] += subtree[r];
-      owner[r] = char(b);
-    }
-    std::vector<char> is_root(nb, 0);
-    for(Index r : best_frontier) is_root[r] = 1;
-    for(Index i = nb; i-- > 0;)  // parents come after their children
-      if(!is_root[i]) owner[i] = m_parent[i] >= 0 ? owner[m_parent[i]] : char(2);
-  }
-
-  // Supernodes: runs of columns j, j + 1, ... in which each column's parent is the next, all of
-  // one set of schedule(). Each is stored as a dense panel (column-major): its columns, on its
-  // own rows and on the rows below its last column, which hold every row below of the others.
+  // Supernodes: runs of columns j, j + 1, ... in which each column's parent is the next. Each is
+  // stored as a dense panel (column-major): its columns, on its own rows and on the rows below
+  // its last column, which hold every row below of the others.
   // Where the structures do not nest, the panel holds zeros: a run is extended while they are
   // few (relaxed supernodes), which makes fewer and wider panels. Also the updates each panel
   // receives from its descendants.
@@ -513,7 +445,7 @@ private:
     double nonzeros = 0;  // of the run's columns below their diagonals
     for(Index j = 0; j < nb; ++j)
     {
-      bool extend = j > 0 && m_parent[j - 1] == j && m_owner[j - 1] == m_owner[j];
+      bool extend = j > 0 && m_parent[j - 1] == j;
       if(extend)
       {
         const double w = double(j - m_supernode_start.back() + 1);
@@ -565,8 +497,54 @@ private:
     m_updates.resize(updates.size());
     std::vector<Offset> next(m_update_start.begin(), m_update_start.end() - 1);
     for(const Update& u : updates) m_updates[next[m_supernode[below_row(u.source, u.first)]]++] = u;  // by source
-    for(auto& list : m_supernode_schedule) list.clear();
-    for(Index S = 0; S < ns; ++S) m_supernode_schedule[int(m_owner[m_supernode_start[S]])].push_back(S);
+  }
+
+  // Cuts the factorization into tasks for the threads (see numeric()): the largest subtrees of
+  // the supernodes' elimination tree that have at most 1 / task_pieces of the work, each
+  // factored whole, and every supernode above them alone, after the tasks below it. The work
+  // of a column is taken as the square of its count. A supernode only reads its descendants,
+  // done before it whatever the thread, so the factor does not depend on the threads.
+  void schedule()
+  {
+    m_task_parent.clear();
+    m_task_start.clear();
+    m_task_supernodes.clear();
+    const Index ns = static_cast<Index>(m_supernode_start.size()) - 1;
+    if(Index(m_first.size()) < m_parallel_blocks || ns < 2) return;
+    std::vector<Index> parent(ns, -1);
+    std::vector<double> subtree(ns, 0);
+    double total = 0;
+    for(Index S = 0; S < ns; ++S)  // a parent comes after its children
+    {
+      for(Index j = m_supernode_start[S]; j < m_supernode_start[S + 1]; ++j)
+        subtree[S] += double(m_col_count[j] + 1) * double(m_col_count[j] + 1);
+      const Index above = m_parent[m_supernode_start[S + 1] - 1];
+      if(above >= 0)
+      {
+        parent[S] = m_supernode[above];
+        subtree[parent[S]] += subtree[S];
+      }
+      else
+        total += subtree[S];
+    }
+    // Tasks numbered from the roots down, then reversed so that each comes after its children.
+    auto whole = [&](Index S) { return subtree[S] <= total / task_pieces; };
+    std::vector<Index> task(ns);
+    Index tasks = 0;
+    for(Index S = ns; S-- > 0;)
+      task[S] = whole(S) && parent[S] >= 0 && whole(parent[S]) ? task[parent[S]] : tasks++;
+    m_task_parent.assign(std::size_t(tasks), -1);
+    m_task_start.assign(std::size_t(tasks) + 1, 0);
+    for(Index& t : task) t = tasks - 1 - t;
+    for(Index S = 0; S < ns; ++S)
+    {
+      ++m_task_start[std::size_t(task[S]) + 1];
+      if(parent[S] >= 0 && task[parent[S]] != task[S]) m_task_parent[std::size_t(task[S])] = task[parent[S]];
+    }
+    for(Index t = 0; t < tasks; ++t) m_task_start[std::size_t(t) + 1] += m_task_start[std::size_t(t)];
+    m_task_supernodes.resize(std::size_t(ns));
+    std::vector<std::size_t> fill(m_task_start.begin(), m_task_start.end() - 1);
+    for(Index S = 0; S < ns; ++S) m_task_supernodes[fill[std::size_t(task[S])]++] = S;
   }
 
   Index width(Index S) const { return m_supernode_start[S + 1] - m_supernode_start[S]; }
@@ -610,20 +588,23 @@ private:
     }
   };
 
-  // The updates of supernode S by its descendants, then its dense factorization, column by
-  // column within runs of `run` columns, each run followed by one product for the columns
-  // after it. Products have at most 2 `run` terms, fewer than a cache block of Eigen's matrix
-  // product, so that the sums do not depend on the cache sizes of the machine.
+  // Supernode S: the updates by its descendants, then its dense factorization.
   bool factor_supernode(Index S, Workspace& ws)
+  {
+    update_panel(S, ws);
+    return factor_dense(S, ws);
+  }
+
+  // Minus L(rows from first, D) D_D L(rows in S, D)^T for each descendant D that updates S, on
+  // the block lower triangle of S's panel.
+  void update_panel(Index S, Workspace& ws)
   {
     const Index run = 16;
     Panel P = panel(S);
-    const Index first = m_supernode_start[S], w = width(S);
-    const Eigen::Index height = P.rows();
+    const Index first = m_supernode_start[S];
     place_rows(S, ws.place);
     for(Offset u = m_update_start[S]; u < m_update_start[S + 1]; ++u)
     {
-      // Minus L(rows from first, D) D_D L(rows in S, D)^T, on the block lower triangle.
       const Update& update = m_updates[u];
       const Index D = update.source, wd = width(D), n1 = rows_below(D) - update.first, n2 = update.last - update.first;
       const Panel L = panel(D);
@@ -664,6 +645,18 @@ private:
               product.block<2, 2>(2 * (a - b0), 2 * (b - b0));
       }
     }
+  }
+
+  // The dense factorization of S's updated panel, column by column within runs of `run`
+  // columns, each run followed by one product for the columns after it. Products have at most
+  // 2 `run` terms, fewer than a cache block of Eigen's matrix product, so that the sums do not
+  // depend on the cache sizes of the machine.
+  bool factor_dense(Index S, Workspace& ws)
+  {
+    const Index run = 16;
+    Panel P = panel(S);
+    const Index first = m_supernode_start[S], w = width(S);
+    const Eigen::Index height = P.rows();
     for(Index c0 = 0; c0 < w; c0 += run)
     {
       const Index c1 = (std::min)(w, c0 + run);
@@ -703,38 +696,27 @@ private:
     return true;
   }
 
-  bool factor_supernodes(const std::vector<Index>& list, Workspace& ws)
-  {
-    for(Index S : list)
-      if(!factor_supernode(S, ws)) return false;
-    return true;
-  }
-
-  // The factor: the two sets of subtrees of schedule() (on two threads for matrices of at least
-  // parallel_blocks() blocks where the machine has two cores), then the columns above them.
-  // Each supernode is computed from its own entries and its descendants, in the same order
-  // whatever the thread, so the factor is the same to the bit on one thread or two.
+  // The factor: the supernodes in order on one thread, or the tasks of schedule() on the
+  // threads available. Each supernode is computed from its own entries and its descendants, in
+  // the same order whatever the thread, so the factor is the same to the bit on any number.
   bool numeric()
   {
     const Index nb = static_cast<Index>(m_first.size());
-    Workspace ws(nb);
-    bool ok[2] = {true, true};
-    if(two_threads())
+    const int threads = m_task_parent.empty() || nb < m_parallel_blocks ? 1 : internal::available_threads();
+    if(threads == 1)
     {
-      Workspace ws1(nb);
-      std::thread second([&] { ok[1] = factor_supernodes(m_supernode_schedule[1], ws1); });
-      ok[0] = factor_supernodes(m_supernode_schedule[0], ws);
-      second.join();
+      Workspace ws(nb);
+      for(Index S = 0; S + 1 < static_cast<Index>(m_supernode_start.size()); ++S)
+        if(!factor_supernode(S, ws)) return false;
+      return true;
     }
-    else
-      ok[0] = factor_supernodes(m_supernode_schedule[0], ws) && factor_supernodes(m_supernode_schedule[1], ws);
-    return ok[0] && ok[1] && factor_supernodes(m_supernode_schedule[2], ws);
-  }
-
-  bool two_threads() const
-  {
-    return Index(m_first.size()) >= m_parallel_blocks && std::thread::hardware_concurrency() >= 2
-           && !m_supernode_schedule[0].empty() && !m_supernode_schedule[1].empty();
+    const std::vector<Workspace>::size_type workers = std::size_t(threads);
+    std::vector<Workspace> ws(workers, Workspace(nb));
+    return internal::run_task_tree(m_task_parent, threads, [&](std::size_t t, int worker) {
+      for(std::size_t k = m_task_start[t]; k < m_task_start[t + 1]; ++k)
+        if(!factor_supernode(m_task_supernodes[k], ws[std::size_t(worker)])) return false;
+      return true;
+    });
   }
 
   struct Update { Index source, first, last; };  // rows first .. last - 1 below the source
@@ -748,13 +730,18 @@ private:
   std::vector<Index> m_edge_height;
   std::vector<Offset> m_padding;                         // of the diagonals of padding unknowns
   std::vector<Index> m_parent, m_col_count;
-  std::vector<char> m_owner;                             // of the columns, see schedule()
   std::vector<Index> m_supernode_start, m_supernode, m_below_rows;
   std::vector<Offset> m_below_start, m_panel_start, m_update_start;
   std::vector<Update> m_updates;                         // by target supernode
-  std::vector<Index> m_supernode_schedule[3];            // of the two threads, then above them
+  std::vector<std::ptrdiff_t> m_task_parent;             // see schedule()
+  std::vector<std::size_t> m_task_start;
+  std::vector<Index> m_task_supernodes;
   std::vector<double> m_panel;
-  Index m_parallel_blocks = 10000;   // smaller matrices are factored on one thread
+  // Smaller matrices are factored on one thread: their tasks would take less than starting threads.
+  Index m_parallel_blocks = 10000;
+  // The subtrees of the tasks have at most 1 / task_pieces of the work: enough tasks for many
+  // threads, few enough that handing them out costs nothing measurable.
+  static constexpr double task_pieces = 256;
   std::size_t m_nested_dissection_blocks = 10000;
   bool m_nested_dissection = false;
   Blocks m_pivot, m_pivot_inverse;

@@ -85,8 +85,8 @@ namespace Surface_mesh_spherical_parameterization {
 ///         symbolic analysis when a matrix has the pattern of the one before
 ///
 /// \tparam ConcurrencyTag `CGAL::Parallel_tag` (default): the two hierarchies of
-///         `second_growth()` are solved at once on two threads, and `Block_LDLT` factors large
-///         matrices on two threads; `CGAL::Sequential_tag`: everything on one thread, the two
+///         `second_growth()` are solved at once, each factoring with half the threads that
+///         `Thread_limit` allows; `CGAL::Sequential_tag`: everything on one thread, the two
 ///         hierarchies one after the other. The map is the same either way.
 ///
 /// \cgalModels `SphericalNonlinearSolver`
@@ -132,7 +132,7 @@ public:
   /// solve of least work, that of `growth()` on a tie: the same on any number of cores and at
   /// any speed, unless a time limit or the progress callback stops the solves, when the one of
   /// lower residual is kept. The report is that of the solve kept. The second solve uses a
-  /// default-constructed linear solver; with `Block_LDLT`, each factors on one thread.
+  /// default-constructed linear solver; while both run, each uses half the threads.
   double& second_growth() { return m_second_growth; }
 
   /// the largest number of Laplacian inverse iterations per solved level, before Newton
@@ -179,19 +179,22 @@ private:
     second.m_growth = m_second_growth;
     second.m_linear_solver = Linear_solver();  // copies of a traits object may share its factorization
     if(!internal::is_parallel<ConcurrencyTag>()) internal::make_sequential(second.m_linear_solver);
-    One_thread one_thread[2] = {One_thread(first.m_linear_solver), One_thread(second.m_linear_solver)};
+    // While both run, each uses half the threads (at least one): with all each, they would compete
+    // for the cores. The one left once the other has ended takes them all (see count_work()).
+    const int threads = internal::available_threads();
     for(int k = 0; k < 2; ++k)
     {
       Multilevel_solver& solver = k == 0 ? first : second;
       solver.m_options = race.options(k);
       solver.m_race = &race;
       solver.m_race_index = k;
-      solver.m_one_thread = &one_thread[k];
+      solver.m_race_threads = threads;
     }
     internal::Positions y;
     Solver_report r[2];
     std::exception_ptr error[2];
     auto run = [&](int k, internal::Collapse_hierarchy hk, internal::Positions& xk) {
+      internal::Local_thread_limit half((std::max)(1, threads / 2));
       try
       {
         r[k] = (k == 0 ? first : second).solve_alone(std::move(hk), xk);
@@ -204,7 +207,7 @@ private:
       }
       race.ended(k);
     };
-    if(internal::is_parallel<ConcurrencyTag>())
+    if(internal::is_parallel<ConcurrencyTag>() && threads > 1)
     {
       std::thread thread(run, 1, hierarchy, std::ref(y));
       run(0, std::move(hierarchy), x);
@@ -257,28 +260,6 @@ private:
     return r;
   }
 
-  // While two solves race, each factors on one thread: with two each, four threads would
-  // compete for the two cores. The linear solver of the first is the user's, restored after,
-  // or as soon as the other solve has ended (by the thread that uses it, see count_work()).
-  struct One_thread
-  {
-    explicit One_thread(Linear_solver& solver) : blocks(internal::parallel_blocks_of(solver))
-    {
-      if(!blocks) return;
-      saved = *blocks;
-      *blocks = (std::numeric_limits<int>::max)();
-    }
-    One_thread(const One_thread&) = delete;
-    ~One_thread() { restore(); }
-    void restore()
-    {
-      if(blocks) *blocks = saved;
-      blocks = nullptr;
-    }
-    int* blocks = nullptr;
-    int saved = 0;
-  };
-
   // Work in race units (see second_growth()) on a level of `vertices` vertices: factorizations,
   // trial steps and sweeps, weighted by their costs relative to a factorization (a trial step
   // or a sweep costs a few percent of one).
@@ -286,9 +267,9 @@ private:
   {
     if(!m_race) return;
     m_race->add_work(m_race_index, double(vertices) * (factorizations + (trials + sweeps) / 30));
-    // Once the other solve has ended, this one factors on both cores again: the same bits
-    // (Block_LDLT), in less time where the loser finishes its work or the winner runs alone.
-    if(m_one_thread && m_race->has_ended(1 - m_race_index)) m_one_thread->restore();
+    // Once the other solve has ended, this one uses every thread again: the same bits, in less
+    // time where the loser finishes its work or the winner runs alone.
+    if(m_race->has_ended(1 - m_race_index)) internal::local_thread_limit() = m_race_threads;
   }
 
   // One coarse-to-fine solve; `r` holds the counts of an earlier run, for the limits.
@@ -607,7 +588,7 @@ private:
   double m_second_growth = 3;
   internal::Hierarchy_race* m_race = nullptr;  // set in the two copies that race
   int m_race_index = 0;
-  One_thread* m_one_thread = nullptr;  // the racing copy's factorization on one thread
+  int m_race_threads = 0;  // the threads of the whole race, see solve_rings()
   // The residual at which a level below the input mesh is solved. Looser ends the crawl of
   // some coarse levels, but gives the next level a start farther from its solution; the steps
   // of every level depend on it chaotically (see the manual's Implementation History); 1e-6 is

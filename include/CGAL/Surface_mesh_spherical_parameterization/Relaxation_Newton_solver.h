@@ -55,7 +55,8 @@ struct Solver_access;
 ///         when a matrix has the pattern of the one before
 ///
 /// \tparam ConcurrencyTag `CGAL::Parallel_tag` (default): `Block_LDLT` factors large matrices
-///         on two threads; `CGAL::Sequential_tag`: on one. The map is the same either way.
+///         on the threads that `Thread_limit` allows; `CGAL::Sequential_tag`: on one. The map is
+///         the same either way.
 ///
 /// \cgalModels `SphericalNonlinearSolver`
 template <typename SparseLinearAlgebraTraits_d = CGAL::Default, typename ConcurrencyTag = CGAL::Parallel_tag>

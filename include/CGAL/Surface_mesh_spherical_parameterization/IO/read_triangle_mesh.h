@@ -37,8 +37,8 @@ namespace IO {
 /// `read_mesh_file_header()` has checked that the file can hold what its header promises (CGAL's
 /// readers allocate what a header or a face's vertex count says). ASCII OFF files are scanned
 /// first, one token at a time (CGAL's OFF reader trusts the indices it reads), and read as plain
-/// OFF when they carry texture coordinates, colours or normals (CGAL 5.5 reads those at
-/// unchecked or unset indices; only the coordinates are kept), and when the
+/// OFF when they carry texture coordinates, colours or normals (CGAL 5.5.1 and 6.1.1 read those
+/// at unchecked or unset indices; only the coordinates are kept), and when the
 /// reader refuses an OFF or OBJ file, it is scanned to name the defect (non-finite
 /// coordinate, index out of range, truncation). The soup is not validated.
 ///

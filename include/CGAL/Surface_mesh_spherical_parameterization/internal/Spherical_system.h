@@ -6,7 +6,7 @@
 #ifndef CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_INTERNAL_SPHERICAL_SYSTEM_H
 #define CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_INTERNAL_SPHERICAL_SYSTEM_H
 
-#include <CGAL/Surface_mesh_spherical_parameterization/internal/two_halves.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/internal/parallel_tasks.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <utility>
@@ -260,18 +261,18 @@ double follow_weight_path(double t, double dt, Positions& y, Solve solve, Stop m
   return t;
 }
 
-// Exact test that every face of `faces` is positively oriented around the origin; each half of
-// the faces stops at the first that is not (most trial steps of the line searches that fail it
-// turn faces over). With `parallel`, the two halves run on two threads.
+// Exact test that every face of `faces` is positively oriented around the origin; the loop
+// stops at the first that is not (most trial steps of the line searches that fail it turn
+// faces over). With `parallel`, chunks of the faces are tested on several threads.
 inline bool all_faces_positive(const std::vector<std::array<std::size_t, 3>>& faces, const Positions& x,
                                bool parallel = false)
 {
-  bool positive[2] = {true, true};
-  on_two_halves(faces.size(), parallel, [&](int part, std::size_t begin, std::size_t end) {
-    for(std::size_t f = begin; f < end && positive[part]; ++f)
-      positive[part] = is_positive(x[faces[f][0]], x[faces[f][1]], x[faces[f][2]]);
+  std::atomic<bool> positive{true};
+  for_each_chunk(faces.size(), parallel, [&](std::size_t, std::size_t begin, std::size_t end) {
+    for(std::size_t f = begin; f < end && positive.load(std::memory_order_relaxed); ++f)
+      if(!is_positive(x[faces[f][0]], x[faces[f][1]], x[faces[f][2]])) positive = false;
   });
-  return positive[0] && positive[1];
+  return positive;
 }
 
 // Exact number of faces that are not positively oriented around the origin.

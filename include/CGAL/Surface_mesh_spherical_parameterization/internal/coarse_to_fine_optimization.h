@@ -50,7 +50,7 @@ inline std::vector<double> level_face_areas(const Spherical_system& s, const std
 // whose coarse triangles have no area in 3D (points of the input on a line) is not optimized.
 // Returns false if the build stopped before the input mesh (`stop(level vertices, steps,
 // energy)`, asked between the levels and the Newton steps); x then holds no map.
-// With `parallel`, the Newton steps loop over the faces on two threads (Sphere_map_newton).
+// With `parallel`, the Newton steps loop over the faces on several threads (Sphere_map_newton).
 template <typename LinearSolver, typename Energy, typename Stop>
 bool optimize_coarse_to_fine(std::vector<Collapse_hierarchy::Ring> rings, const Positions& mesh,
                              const Energy& energy, const Area_terms& level_energy, double growth, std::size_t level_iterations,

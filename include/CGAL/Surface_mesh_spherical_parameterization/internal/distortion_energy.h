@@ -341,17 +341,17 @@ double face_value(const Distortion_problem& p, const Energy& energy, const Posit
   return h > 0 ? p.weight[f] * (e + plane_barrier(h)) : std::numeric_limits<double>::infinity();
 }
 
-// The energy at x: each half of the faces summed on its own (on two threads with `parallel`),
-// the two sums added in order, so the result does not depend on the threads.
+// The energy at x: the sums of fixed chunks of the faces (in parallel with `parallel`), added
+// in order, so the result does not depend on the threads.
 template <typename Energy>
 double total_energy(const Distortion_problem& p, const Energy& energy, const Positions& x, bool parallel = false)
 {
-  double sum[2] = {0, 0};
-  on_two_halves(p.faces.size(), parallel, [&](int part, std::size_t begin, std::size_t end) {
-    for(std::size_t f = begin; f < end && sum[part] < std::numeric_limits<double>::infinity(); ++f)
-      sum[part] += face_value(p, energy, x, f);
+  return chunked_sum(p.faces.size(), parallel, [&](std::size_t begin, std::size_t end) {
+    double sum = 0;
+    for(std::size_t f = begin; f < end && sum < std::numeric_limits<double>::infinity(); ++f)
+      sum += face_value(p, energy, x, f);
+    return sum;
   });
-  return sum[0] + sum[1];
 }
 
 } // namespace internal

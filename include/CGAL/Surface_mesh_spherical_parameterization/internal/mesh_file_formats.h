@@ -28,7 +28,8 @@ namespace internal {
 
 // The header of each format the tool reads, and the element sizes in its body, checked
 // against the file's size: CGAL's readers allocate what a header or a face's vertex count
-// says before reading what follows.
+// says before reading what follows. Every check below guards a failure that CGAL 5.5.1 and
+// 6.1.1 share (their OFF, PLY and STL readers differ only in spelling), unless it says otherwise.
 
 typedef std::uintmax_t Bytes;
 const Bytes saturated = std::numeric_limits<Bytes>::max();
@@ -127,8 +128,8 @@ inline Off_keyword read_off_keyword(std::istream& in)
   return k;
 }
 
-// CGAL 5.5's ASCII OFF scanner reads texture coordinates at an index it never sets when a
-// file has no colours, and colours past the end of short vertex lines. The package uses only
+// CGAL's ASCII OFF scanner (5.5.1 and 6.1.1) reads texture coordinates at an index it never
+// sets when a file has no colours, and colours past the end of short vertex lines. The package uses only
 // the coordinates, so an ASCII file with the ST, C or N prefix is given to CGAL as plain
 // [4][n]OFF, which takes the first numbers of each vertex line. `text` is then the file with its
 // keyword replaced; false if the keyword needs no change.
@@ -150,7 +151,8 @@ inline bool plain_off_text(const std::string& filename, std::string& text)
   return true;
 }
 
-// CGAL 5.5's OFF header reader doubles the edge count (unused, often 0) in an int.
+// CGAL's OFF header reader (5.5.1 and 6.1.1) doubles the edge count (unused, often 0) in an int:
+// a signed overflow from 2^30.
 inline Validation_report check_off_edges(long long edges)
 {
   if(edges > -(1LL << 30) && edges < (1LL << 30)) return Validation_report();
@@ -242,7 +244,7 @@ inline Validation_report check_off(std::istream& in, IO::Mesh_file_header& h)
 
 // ---- PLY ------------------------------------------------------------------------------------
 
-// The scalar types of CGAL 5.5's PLY reader; `Ply_unknown` for a type it skips.
+// The scalar types of CGAL's PLY reader (5.5.1 and 6.1.1); `Ply_unknown` for a type it skips.
 enum Ply_type { Ply_unknown, Ply_int8, Ply_uint8, Ply_int16, Ply_uint16, Ply_int32, Ply_uint32, Ply_float32, Ply_float64 };
 
 inline Ply_type ply_type(const std::string& t)
@@ -278,9 +280,10 @@ struct Ply_element
   bool is_vertex() const { return name == "vertex" || name == "vertices"; }
 };
 
-// Reads the header up to end_header as CGAL 5.5's reader does: the format from the second line
-// only, and no property of a type it does not read (it skips those, in the header and in the
-// body). `format` is empty if the header is not one CGAL reads; a header without end_header is refused.
+// Reads the header up to end_header as CGAL's reader (5.5.1 and 6.1.1) does: the format from the
+// second line only, and no property of a type it does not read (it skips those, in the header
+// and in the body). It guards its crashes on a property before any element and on integer
+// coordinates, and a missing coordinate that it would read as 0. `format` is empty if the header is not one CGAL reads; a header without end_header is refused.
 inline Validation_report read_ply_header(std::istream& in, std::string& format, std::vector<Ply_element>& elements)
 {
   const Validation_report unread;
@@ -354,7 +357,7 @@ bool read_little_or_big(std::istream& in, Bytes size, bool big, UInt& value)
   return true;
 }
 
-// One ASCII value read as CGAL 5.5's reader reads it: with operator>> of its type (of a short
+// One ASCII value read as CGAL's PLY reader reads it: with operator>> of its type (of a short
 // for the char types), then cast to size_t as it casts a list's count. False where it fails; the
 // value is then what CGAL's reader is left with: 0 for the char types, else the type's largest
 // or smallest value if the text overflows it.
@@ -453,7 +456,9 @@ inline Validation_report check_ply(std::istream& in, IO::Mesh_file_header& h)
 
 // Binary STL: 80 bytes, a 32-bit facet count, 50 bytes a facet. ASCII STL should start with
 // "solid", but binary files often do too: a file is binary if it has the size of a binary file
-// or a byte that is not text early on.
+// or a byte that is not text early on. The counts serve the memory estimate; the size check only
+// words the message: CGAL's STL reader (5.5.1 and 6.1.1) reads facet by facet and refuses a
+// short file at its end.
 inline Validation_report check_stl(std::istream& in, IO::Mesh_file_header& h)
 {
   std::string head(1024, '\0');

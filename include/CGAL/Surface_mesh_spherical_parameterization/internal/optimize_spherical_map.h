@@ -136,7 +136,7 @@ bool write_certified(const TriangleMesh& tm, VertexIndexMap vim, const Positions
 
 // What `build()` of the optimizer models does, for the face energy `energy`: the map built
 // coarse to fine (optimize_coarse_to_fine()), certified, then written into `spm` (untouched on
-// failure). With `parallel`, the loops over the faces of the Newton steps run on two threads.
+// failure). With `parallel`, the loops over the faces of the Newton steps run on several threads.
 template <typename LinearSolver, typename Energy, typename TriangleMesh, typename VertexIndexMap,
           typename VertexPointMap, typename VertexSphereMap>
 Optimization_report build_spherical_map(const TriangleMesh& tm, VertexIndexMap vim, VertexPointMap vpm,

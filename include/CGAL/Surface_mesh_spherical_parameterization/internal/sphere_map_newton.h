@@ -7,7 +7,7 @@
 #define CGAL_SURFACE_MESH_SPHERICAL_PARAMETERIZATION_INTERNAL_SPHERE_MAP_NEWTON_H
 
 #include <CGAL/Surface_mesh_spherical_parameterization/internal/distortion_energy.h>
-#include <CGAL/Surface_mesh_spherical_parameterization/internal/two_halves.h>
+#include <CGAL/Surface_mesh_spherical_parameterization/internal/parallel_tasks.h>
 
 #include <CGAL/Eigen_sparse_matrix.h>
 #include <CGAL/Eigen_vector.h>
@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -32,7 +33,8 @@ namespace internal {
 // the edge graph), damped, and searches along it, each position renormalized, accepting a step
 // only if it lowers the energy and keeps every face positive (exact test). So every iterate is
 // a valid spherical triangulation when the start is one. With `parallel`, the loops over the
-// faces (assembly, energies, exact tests) run in two halves on two threads, with the same result.
+// faces and vertices (assembly, energies, exact tests) run on the threads available, cut into
+// pieces that do not depend on them, so the result is the same on any number of threads.
 template <typename LinearSolver>
 class Sphere_map_newton
 {
@@ -78,16 +80,16 @@ public:
   // energy and keeps its faces positive (exact test). Cheap, and it moves re-inserted vertices
   // off the spots where they were placed (beside the vertex they were collapsed into, with
   // faces of almost no area). As no two share a face, each moves whatever the others do: the
-  // vertices go one after the other, in two halves on two threads when parallel.
+  // vertices go one after the other, batches of them on several threads when parallel.
   template <typename Energy>
   void local_sweeps(const Energy& energy, Positions& x, const std::vector<std::size_t>& vertices, int sweeps) const
   {
     CGAL_assertion(pairwise_apart(vertices));
-    on_two_halves(vertices.size(), m_parallel, [&](int, std::size_t begin, std::size_t end) {
-      for(std::size_t k = begin; k < end; ++k)
+    run_tasks((vertices.size() + local_batch - 1) / local_batch, m_parallel ? available_threads() : 1, [&](std::size_t c) {
+      for(std::size_t k = c * local_batch; k < (std::min)(vertices.size(), (c + 1) * local_batch); ++k)
         for(int sweep = 0; sweep < sweeps; ++sweep)
           for(int it = 0; it < 10 && local_step(energy, x, vertices[k]); ++it) {}
-    }, 256);
+    });
   }
 
 private:
@@ -239,53 +241,74 @@ private:
     return T;
   }
 
+  // The projected Hessian (its values on the pattern), the gradient in the tangent planes T and
+  // the gradient in space at x; false if a face is not positive. The faces' terms are computed
+  // in parallel, a batch at a time, and each vertex then gathers those of its faces in the
+  // order of the faces, so the sums are the same on any number of threads.
+  template <typename Energy>
+  bool assemble(const Energy& energy, const Positions& x, const std::vector<Eigen::Matrix<double, 3, 2>>& T,
+                std::vector<double>& value, Eigen::VectorXd& g, std::vector<Eigen::Vector3d>& g3) const
+  {
+    value.assign(m_inner.size(), 0.);
+    g = Eigen::VectorXd::Zero(2 * m_n);
+    g3.assign(m_n, Eigen::Vector3d::Zero());
+    const std::size_t nf = m_p.faces.size();
+    std::vector<Face_terms> terms((std::min)(nf, assembly_batch));
+    std::vector<std::size_t> next(m_star_offset.begin(), m_star_offset.end() - 1);  // per vertex, in m_star
+    for(std::size_t first = 0; first < nf; first += assembly_batch)
+    {
+      const std::size_t last = (std::min)(nf, first + assembly_batch);
+      std::atomic<bool> ok{true};
+      for_each_chunk(last - first, m_parallel, [&](std::size_t, std::size_t begin, std::size_t end) {
+        for(std::size_t f = first + begin; f < first + end && ok.load(std::memory_order_relaxed); ++f)
+        {
+          const auto& v = m_p.faces[f];
+          const Eigen::Matrix<double, 3, 2>* Tf[3] = {&T[v[0]], &T[v[1]], &T[v[2]]};
+          if(!face_terms(m_p, energy, x, f, Tf, terms[f - first])) ok = false;
+        }
+      });
+      if(!ok) return false;
+      for_each_chunk(m_n, m_parallel, [&](std::size_t, std::size_t begin, std::size_t end) {
+        for(std::size_t i = begin; i < end; ++i)
+          for(; next[i] < m_star_offset[i + 1] && m_star[next[i]] / 3 < last; ++next[i])
+            gather(m_star[next[i]], terms[m_star[next[i]] / 3 - first], value, g, g3);
+      });
+    }
+    return true;
+  }
+
+  // Adds the terms of face f to the column, gradient and space gradient of its corner b
+  // (face_corner = 3 f + b): the only entries of the system that this corner's thread writes.
+  void gather(std::size_t face_corner, const Face_terms& terms, std::vector<double>& value, Eigen::VectorXd& g,
+              std::vector<Eigen::Vector3d>& g3) const
+  {
+    const std::size_t f = face_corner / 3, b = face_corner % 3, w = m_p.faces[f][b];
+    g.template segment<2>(2 * w) += terms.g.segment<2>(2 * b);
+    g3[w] += terms.g3[b];
+    const int stride = column_length(w);
+    for(std::size_t a = 0; a < 3; ++a)
+    {
+      const int k = m_slot[9 * f + 3 * a + b];
+      value[k] += terms.H(2 * a, 2 * b);
+      value[k + 1] += terms.H(2 * a + 1, 2 * b);
+      value[k + stride] += terms.H(2 * a, 2 * b + 1);
+      value[k + stride + 1] += terms.H(2 * a + 1, 2 * b + 1);
+    }
+  }
+
   // One step; false if none lowers the energy (or the linear solver failed).
   template <typename Energy>
   bool step(const Energy& energy, Positions& x, double& current, bool& solver_failed)
   {
     build_pattern();
     std::vector<Eigen::Matrix<double, 3, 2>> T(m_n);
-    for(std::size_t i = 0; i < m_n; ++i) T[i] = tangent_basis(x[i]);
-    // Each half of the faces sums into its own arrays; the second is added to the first.
-    struct Sums
-    {
-      std::vector<double> value;
-      Eigen::VectorXd g;
-      std::vector<Eigen::Vector3d> g3;
-      bool ok = true;
-    } sums[2];
-    on_two_halves(m_p.faces.size(), m_parallel, [&](int part, std::size_t begin, std::size_t end) {
-      Sums& sum = sums[part];
-      sum.value.assign(m_inner.size(), 0.);
-      sum.g = Eigen::VectorXd::Zero(2 * m_n);
-      sum.g3.assign(m_n, Eigen::Vector3d::Zero());
-      for(std::size_t f = begin; f < end && sum.ok; ++f)
-      {
-        const auto& v = m_p.faces[f];
-        const Eigen::Matrix<double, 3, 2>* Tf[3] = {&T[v[0]], &T[v[1]], &T[v[2]]};
-        Face_terms terms;
-        sum.ok = face_terms(m_p, energy, x, f, Tf, terms);
-        for(int a = 0; a < 3 && sum.ok; ++a)
-        {
-          sum.g.template segment<2>(2 * v[a]) += terms.g.segment<2>(2 * a);
-          sum.g3[v[a]] += terms.g3[a];
-          for(int b = 0; b < 3; ++b)
-          {
-            const int k = m_slot[9 * f + 3 * a + b], stride = column_length(v[b]);
-            sum.value[k] += terms.H(2 * a, 2 * b);
-            sum.value[k + 1] += terms.H(2 * a + 1, 2 * b);
-            sum.value[k + stride] += terms.H(2 * a, 2 * b + 1);
-            sum.value[k + stride + 1] += terms.H(2 * a + 1, 2 * b + 1);
-          }
-        }
-      }
+    for_each_chunk(m_n, m_parallel, [&](std::size_t, std::size_t begin, std::size_t end) {
+      for(std::size_t i = begin; i < end; ++i) T[i] = tangent_basis(x[i]);
     });
-    if(!sums[0].ok || !sums[1].ok) return false;
-    std::vector<double>& value = sums[0].value;
-    for(std::size_t k = 0; k < value.size(); ++k) value[k] += sums[1].value[k];
-    const Eigen::VectorXd g = sums[0].g + sums[1].g;
-    std::vector<Eigen::Vector3d>& g3 = sums[0].g3;
-    for(std::size_t i = 0; i < m_n; ++i) g3[i] += sums[1].g3[i];
+    std::vector<double> value;
+    Eigen::VectorXd g;
+    std::vector<Eigen::Vector3d> g3;
+    if(!assemble(energy, x, T, value, g, g3)) return false;
     // The curvature of the spheres, where it makes the Hessian more positive.
     double mean_diagonal = 0;
     for(std::size_t i = 0; i < m_n; ++i)
@@ -320,7 +343,9 @@ private:
     Positions y(m_n), z(m_n);
     const double cap = 0.5 / longest;
     auto trial = [&](double t, Positions& p) {
-      for(std::size_t i = 0; i < m_n; ++i) p[i] = (x[i] + t * d[i]).normalized();
+      for_each_chunk(m_n, m_parallel, [&](std::size_t, std::size_t begin, std::size_t end) {
+        for(std::size_t i = begin; i < end; ++i) p[i] = (x[i] + t * d[i]).normalized();
+      });
       return total_energy(m_p, energy, p, m_parallel);
     };
     for(double t = (std::min)(1., cap); t > 1e-12; t *= 0.5)
@@ -373,6 +398,13 @@ private:
     delta.resize(0);
     return false;
   }
+
+  // Faces whose terms are held at once by assemble(): enough for every thread to have chunks,
+  // few enough for the terms to stay in the cache.
+  static constexpr std::size_t assembly_batch = 16384;
+  // Vertices that a thread moves in a row in local_sweeps(): each takes microseconds, a thread
+  // tens to start.
+  static constexpr std::size_t local_batch = 128;
 
   const Distortion_problem& m_p;
   std::size_t m_n;
