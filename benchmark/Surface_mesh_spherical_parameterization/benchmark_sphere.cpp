@@ -233,6 +233,87 @@ void print_row(const json& r)
             << num("qc", 2) << " |" << std::endl;
 }
 
+// The 12 development meshes of ../shared/meshes, else the bundled ones.
+std::vector<std::string> default_meshes()
+{
+  std::vector<std::string> files;
+  const std::string shared = "../shared/meshes/";
+  std::ifstream probe(shared + "README.md");
+  if(probe)
+    for(const char* m : {"dragknob", "knight", "hand", "triceratops", "spot", "fandisk", "fsaverage5_lh_pial",
+                         "bunny_closed", "armadillo", "horse", "igea", "armadillo_loop1"})
+      files.push_back(shared + m + ".off");
+  else
+  {
+    std::cout << "NOTICE: ../shared/meshes not found; benchmarking the bundled meshes" << std::endl;
+    for(const char* m : {"dragknob", "spot"}) files.push_back(std::string("examples/Surface_mesh_spherical_parameterization/data/") + m + ".off");
+  }
+  return files;
+}
+
+std::vector<std::string> split_list(const std::string& list)
+{
+  std::vector<std::string> items;
+  for(std::stringstream ws(list); ws.good();) { std::string w; std::getline(ws, w, ','); items.push_back(w); }
+  return items;
+}
+
+// What every run of the table is given.
+struct Runs
+{
+  std::string program;
+  std::vector<std::string> weights, backends;
+  std::string solver;
+  std::size_t inverse_iterations;
+  double max_seconds;
+  bool profile;
+};
+
+// The table: each file with each weight and backend in a child process, then the profiles, the
+// diagnoses of the runs that did not converge and the growth exponent over the Loop series (the
+// first file and `subdivided`, with the first weight and backend).
+void run_all(const Runs& runs, const std::vector<std::string>& files, const std::vector<std::string>& subdivided)
+{
+  std::cout << "Per level: vertices:inverse iterations/Newton steps/relaxation sweeps/unguarded finishes kept, coarse to fine.\n"
+               "Laplacian s: one linear conformal step (the cotangent Laplacian assembled, factored by Eigen's SimplicialLDLT,\n"
+               "solved for x, y, z), after the run in the same process; x Laplacian: the total over it.\n\n"
+               "| mesh | V | weights | solver / backend | read s | validate s | weights s | initial s | solve s | certify s | total s | "
+               "Laplacian s | x Laplacian | peak MB | bytes/vertex | sweeps | Newton | per level | residual | verdict | "
+               "angle dist. deg | area dist. | length dist. | ln-area mean / max | QC mean |\n"
+               "|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---|---:|---:|---:|---|---:|" << std::endl;
+  std::vector<std::pair<double, double>> series;  // (vertices, total seconds) of the Loop series
+  bool series_certified = true;
+  std::vector<std::string> diagnoses;  // of the runs that did not converge, printed after the table
+  std::vector<json> profiles;          // with --profile, printed after the table
+  for(const std::string& f : files)
+    for(const std::string& w : runs.weights)
+      for(const std::string& b : runs.backends)
+      {
+        const json r = run_child(runs.program, f, w, runs.solver, b, runs.inverse_iterations, runs.max_seconds);
+        print_row(r);
+        if(runs.profile) profiles.push_back(r);
+        if(r.contains("diagnosis"))
+          diagnoses.push_back(r["mesh"].get<std::string>() + ", " + w + ", " + b + ": " + r["diagnosis"].get<std::string>());
+        if(!subdivided.empty() && w == runs.weights.front() && b == runs.backends.front() && r.contains("vertices")
+           && (f == files.front() || std::find(subdivided.begin(), subdivided.end(), f) != subdivided.end()))
+        {
+          series.emplace_back(r["vertices"].get<double>(), r["total"].get<double>());
+          series_certified = series_certified && r["verdict"] == "certified";
+        }
+      }
+  for(const json& r : profiles) print_profile(r);
+  if(!diagnoses.empty())
+  {
+    std::cout << "\nWhere the runs that did not converge stopped (the residual's region on the input mesh, the map's shortest edges):\n";
+    for(const std::string& d : diagnoses) std::cout << "- " << d << "\n";
+  }
+  if(series.size() >= 2)
+    std::cout << "growth exponent of the total time over the Loop series (" << runs.weights.front() << ", " << series.size()
+              << " meshes, least squares): " << std::setprecision(3) << growth_exponent(series)
+              << (series_certified ? "" : " -- not a measure of the solver's growth: some runs were not certified (time limit)")
+              << std::endl;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -268,22 +349,7 @@ int main(int argc, char** argv)
   if(vm.count("help")) { std::cout << options << std::endl; return EXIT_SUCCESS; }
   if(!single_file.empty()) return single(single_file, weights_list, solver, backends_list, inverse_iterations, max_seconds);
 
-  if(files.empty())
-  {
-    const std::string shared = "../shared/meshes/";
-    std::ifstream probe(shared + "README.md");
-    if(probe)
-      for(const char* m : {"dragknob", "knight", "hand", "triceratops", "spot", "fandisk", "fsaverage5_lh_pial",
-                           "bunny_closed", "armadillo", "horse", "igea", "armadillo_loop1"})
-        files.push_back(shared + m + ".off");
-    else
-    {
-      std::cout << "NOTICE: ../shared/meshes not found; benchmarking the bundled meshes" << std::endl;
-      for(const char* m : {"dragknob", "spot"}) files.push_back(std::string("examples/Surface_mesh_spherical_parameterization/data/") + m + ".off");
-    }
-  }
-  std::vector<std::pair<double, double>> series;  // (vertices, total seconds) of the Loop series
-  bool series_certified = true;
+  if(files.empty()) files = default_meshes();
   std::vector<std::string> subdivided;  // written to the temporary directory, removed at the end
   if(loops > 0)
   {
@@ -291,50 +357,8 @@ int main(int argc, char** argv)
     if(subdivided.empty()) { std::cerr << "cannot read " << files.front() << std::endl; return EXIT_FAILURE; }
     files.insert(files.end(), subdivided.begin(), subdivided.end());
   }
-  auto split = [](const std::string& list) {
-    std::vector<std::string> items;
-    for(std::stringstream ws(list); ws.good();) { std::string w; std::getline(ws, w, ','); items.push_back(w); }
-    return items;
-  };
-  const std::vector<std::string> weights = split(weights_list), backends = split(backends_list);
-  std::cout << "Per level: vertices:inverse iterations/Newton steps/relaxation sweeps/unguarded finishes kept, coarse to fine.\n"
-               "Laplacian s: one linear conformal step (the cotangent Laplacian assembled, factored by Eigen's SimplicialLDLT,\n"
-               "solved for x, y, z), after the run in the same process; x Laplacian: the total over it.\n\n"
-               "| mesh | V | weights | solver / backend | read s | validate s | weights s | initial s | solve s | certify s | total s | "
-               "Laplacian s | x Laplacian | peak MB | bytes/vertex | sweeps | Newton | per level | residual | verdict | "
-               "angle dist. deg | area dist. | length dist. | ln-area mean / max | QC mean |\n"
-               "|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---|---:|---:|---:|---|---:|" << std::endl;
-  std::vector<std::string> diagnoses;  // of the runs that did not converge, printed after the table
-  std::vector<json> runs;              // with --profile, printed after the table
-  for(const std::string& f : files)
-    for(const std::string& w : weights)
-      for(const std::string& b : backends)
-      {
-        const json r = run_child(argv[0], f, w, solver, b, inverse_iterations, max_seconds);
-        print_row(r);
-        if(profile) runs.push_back(r);
-        if(r.contains("diagnosis"))
-          diagnoses.push_back(r["mesh"].get<std::string>() + ", " + w + ", " + b + ": " + r["diagnosis"].get<std::string>());
-        if(loops > 0 && w == weights.front() && b == backends.front() && r.contains("vertices")
-           && (f == files.front() || std::find(subdivided.begin(), subdivided.end(), f) != subdivided.end()))
-        {
-          series.emplace_back(r["vertices"].get<double>(), r["total"].get<double>());
-          series_certified = series_certified && r["verdict"] == "certified";
-        }
-      }
-  for(const json& r : runs) print_profile(r);
-  if(!diagnoses.empty())
-  {
-    std::cout << "\nWhere the runs that did not converge stopped (the residual's region on the input mesh, the map's shortest edges):\n";
-    for(const std::string& d : diagnoses) std::cout << "- " << d << "\n";
-  }
+  const Runs runs{argv[0], split_list(weights_list), split_list(backends_list), solver, inverse_iterations, max_seconds, profile};
+  run_all(runs, files, subdivided);
   remove_files(subdivided);
-  if(series.size() >= 2)
-  {
-    std::cout << "growth exponent of the total time over the Loop series (" << weights.front() << ", " << series.size()
-              << " meshes, least squares): " << std::setprecision(3) << growth_exponent(series)
-              << (series_certified ? "" : " -- not a measure of the solver's growth: some runs were not certified (time limit)")
-              << std::endl;
-  }
   return EXIT_SUCCESS;
 }

@@ -89,6 +89,50 @@ Scene frame_scene(const Mesh& frame, const Mesh& sampling, const Eigen::Matrix3d
   return scene;
 }
 
+// The frames from on_a to on_b, each written to DIR/frame_NNN.off, and their pictures side by
+// side in DIR/frames.png (one camera for all); false with `error` if a file cannot be written.
+bool write_frames(const Mesh& on_a, const Mesh& on_b, const Mesh& sampling, std::size_t frames, int panel,
+                  const std::string& dir, std::string& error)
+{
+  Eigen::Vector3d low = Eigen::Vector3d::Constant(HUGE_VAL), high = -low;
+  for(const Mesh* m : {&on_a, &on_b})
+    for(Mesh::Vertex_index v : vertices(*m))
+    {
+      const Eigen::Vector3d p(m->point(v).x(), m->point(v).y(), m->point(v).z());
+      low = low.cwiseMin(p), high = high.cwiseMax(p);
+    }
+  const Eigen::Vector3d centre = (low + high) / 2;
+  const double radius = (high - low).norm() / 2;
+  const Eigen::Matrix3d camera =
+    (Eigen::AngleAxisd(0.26, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(-0.52, Eigen::Vector3d::UnitY())).toRotationMatrix();
+  Image strip(panel * int(frames), panel);
+  Mesh frame = on_a;
+  for(std::size_t i = 0; i < frames; ++i)
+  {
+    const double t = double(i) / double(frames - 1);
+    for(Mesh::Vertex_index v : vertices(frame))
+      frame.point(v) = CGAL::barycenter(on_a.point(v), 1 - t, on_b.point(v), t);
+    const Scene scene = frame_scene(frame, sampling, camera, centre, radius);
+    rasterize(scene, strip, int(i), panel);
+    char name[32];
+    std::snprintf(name, sizeof(name), "/frame_%03zu.off", i);
+    if(!write_replacing(dir + name, [&](const std::string& file) {
+         return CGAL::IO::write_polygon_mesh(file, frame, CGAL::parameters::stream_precision(17));
+       }))
+    {
+      error = dir + name + ": cannot write the file";
+      return false;
+    }
+  }
+  const std::string strip_file = dir + "/frames.png";
+  if(!write_replacing(strip_file, [&](const std::string& file) { return write_png(file, strip); }))
+  {
+    error = strip_file + ": cannot write the file";
+    return false;
+  }
+  return true;
+}
+
 int main(int argc, char** argv)
 {
   namespace po = boost::program_options;
@@ -138,40 +182,9 @@ int main(int argc, char** argv)
 
   align_size(on_a, on_b);
 
-  // The frames, and their pictures side by side (one camera for all).
-  Eigen::Vector3d low = Eigen::Vector3d::Constant(HUGE_VAL), high = -low;
-  for(const Mesh* m : {&on_a, &on_b})
-    for(Mesh::Vertex_index v : vertices(*m))
-    {
-      const Eigen::Vector3d p(m->point(v).x(), m->point(v).y(), m->point(v).z());
-      low = low.cwiseMin(p), high = high.cwiseMax(p);
-    }
-  const Eigen::Vector3d centre = (low + high) / 2;
-  const double radius = (high - low).norm() / 2;
-  const Eigen::Matrix3d camera =
-    (Eigen::AngleAxisd(0.26, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(-0.52, Eigen::Vector3d::UnitY())).toRotationMatrix();
-  Image strip(panel * int(frames), panel);
-  Mesh frame = on_a;
-  for(std::size_t i = 0; i < frames; ++i)
+  if(!write_frames(on_a, on_b, sampling, frames, panel, files[2], error))
   {
-    const double t = double(i) / double(frames - 1);
-    for(Mesh::Vertex_index v : vertices(frame))
-      frame.point(v) = CGAL::barycenter(on_a.point(v), 1 - t, on_b.point(v), t);
-    const Scene scene = frame_scene(frame, sampling, camera, centre, radius);
-    rasterize(scene, strip, int(i), panel);
-    char name[32];
-    std::snprintf(name, sizeof(name), "/frame_%03zu.off", i);
-    if(!write_replacing(files[2] + name, [&](const std::string& file) {
-         return CGAL::IO::write_polygon_mesh(file, frame, CGAL::parameters::stream_precision(17));
-       }))
-    {
-      std::cerr << files[2] << name << ": cannot write the file" << std::endl;
-      return EXIT_FAILURE;
-    }
-  }
-  if(!write_replacing(strip_file, [&](const std::string& file) { return write_png(file, strip); }))
-  {
-    std::cerr << strip_file << ": cannot write the file" << std::endl;
+    std::cerr << error << std::endl;
     return EXIT_FAILURE;
   }
   std::cout << "wrote " << frames << " frames of " << on_a.number_of_vertices() << " vertices and " << files[2]

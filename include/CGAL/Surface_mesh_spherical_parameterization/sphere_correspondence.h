@@ -100,6 +100,100 @@ Eigen::Vector3d unit_direction(VertexSphereMap spm, typename boost::graph_traits
   return Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())).normalized();
 }
 
+// The directions of an icosphere's vertices, in its order (neighbours close: short walks).
+inline std::vector<Eigen::Vector3d> icosphere_directions(std::size_t level)
+{
+  Surface_mesh<Exact_predicates_inexact_constructions_kernel::Point_3> sphere;
+  make_icosphere(level, sphere);
+  std::vector<Eigen::Vector3d> d;
+  for(auto v : vertices(sphere)) d.emplace_back(sphere.point(v).x(), sphere.point(v).y(), sphere.point(v).z());
+  return d;
+}
+
+// The surface at the directions `d` of its map, centred and scaled to unit root mean square size.
+template <typename Locator, typename VertexPointMap>
+std::vector<Eigen::Vector3d> sample_surface(const Locator& locator, const VertexPointMap& vpm, const std::vector<Eigen::Vector3d>& d)
+{
+  std::vector<Eigen::Vector3d> p(d.size());
+  typename Locator::Location where;
+  locator.locate(d[0].x(), d[0].y(), d[0].z(), where);
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for(std::size_t i = 0; i < d.size(); ++i)
+  {
+    locator.locate(d[i].x(), d[i].y(), d[i].z(), where.face, where);
+    const auto q = locator.interpolate_point(where, vpm);
+    p[i] = Eigen::Vector3d(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
+    mean += p[i];
+  }
+  mean /= double(d.size());
+  double size = 0;
+  for(auto& x : p) size += (x - mean).squaredNorm();
+  size = std::sqrt(size / double(d.size()));
+  for(auto& x : p) x = (x - mean) / size;
+  return p;
+}
+
+// The mean squared distance between the samples `pa` of A at `d` and B sampled at R d.
+template <typename Locator, typename VertexPointMap>
+double rotation_cost(const Locator& locate_b, const VertexPointMap& vpm_b, const Eigen::Matrix3d& R,
+                     const std::vector<Eigen::Vector3d>& d, const std::vector<Eigen::Vector3d>& pa)
+{
+  std::vector<Eigen::Vector3d> rotated(d.size());
+  for(std::size_t i = 0; i < d.size(); ++i) rotated[i] = R * d[i];
+  const std::vector<Eigen::Vector3d> pb = sample_surface(locate_b, vpm_b, rotated);
+  double sum = 0;
+  for(std::size_t i = 0; i < d.size(); ++i) sum += (pa[i] - pb[i]).squaredNorm();
+  return sum / double(d.size());
+}
+
+// The coarse search: rotations by multiples of 30 degrees about the axes of a level-2
+// icosphere (one of each opposite pair), sorted by `cost`.
+template <typename Cost>
+std::vector<std::pair<double, Eigen::Matrix3d>> coarse_rotations(Cost cost)
+{
+  const double pi = 3.14159265358979323846;
+  const std::vector<Eigen::Vector3d> axes = icosphere_directions(2);
+  std::vector<std::pair<double, Eigen::Matrix3d>> candidates;
+  for(std::size_t k = 0; k < axes.size(); ++k)
+  {
+    if(axes[k].z() < 0 || (axes[k].z() == 0 && (axes[k].y() < 0 || (axes[k].y() == 0 && axes[k].x() < 0))))
+      continue;  // the opposite axis gives the same rotations
+    for(int step = 0; step < 12; ++step)
+    {
+      const Eigen::Matrix3d R = Eigen::AngleAxisd(step * pi / 6, axes[k]).toRotationMatrix();
+      candidates.emplace_back(cost(R), R);
+    }
+  }
+  std::sort(candidates.begin(), candidates.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  return candidates;
+}
+
+// The pattern search from R: rotations by +-step about the three axes, the step halved from 8
+// degrees down to 0.06 whenever none lowers `cost`. Returns the cost of the final R.
+template <typename Cost>
+double refine_rotation(Cost cost, Eigen::Matrix3d& R)
+{
+  const double pi = 3.14159265358979323846;
+  double value = cost(R);
+  for(double step = 8 * pi / 180; step > 0.06 * pi / 180; step /= 2)
+    for(bool improved = true; improved;)
+    {
+      improved = false;
+      for(int axis = 0; axis < 3 && !improved; ++axis)
+        for(double sign : {1., -1.})
+        {
+          const Eigen::Matrix3d trial = Eigen::AngleAxisd(sign * step, Eigen::Vector3d::Unit(axis)).toRotationMatrix() * R;
+          const double v = cost(trial);
+          if(v < value)
+          {
+            value = v, R = trial, improved = true;
+            break;
+          }
+        }
+    }
+  return value;
+}
+
 } // namespace internal
 
 /// \ingroup PkgSphericalParameterizationApplications
@@ -183,83 +277,20 @@ Sphere_rotation best_sphere_rotation(const TriangleMeshA& tm_a, VertexSphereMapA
   const auto vpm_a = get_const_property_map(CGAL::vertex_point, tm_a);
   const auto vpm_b = get_const_property_map(CGAL::vertex_point, tm_b);
 
-  // The sampling directions, in the order of an icosphere (neighbours close: short walks).
-  auto directions = [](std::size_t level) {
-    Surface_mesh<Exact_predicates_inexact_constructions_kernel::Point_3> sphere;
-    make_icosphere(level, sphere);
-    std::vector<Eigen::Vector3d> d;
-    for(auto v : vertices(sphere)) d.emplace_back(sphere.point(v).x(), sphere.point(v).y(), sphere.point(v).z());
-    return d;
-  };
-  // The surface at the directions, centred and scaled.
-  auto sample = [](const auto& locator, const auto& vpm, const std::vector<Eigen::Vector3d>& d) {
-    std::vector<Eigen::Vector3d> p(d.size());
-    typename std::remove_reference_t<decltype(locator)>::Location where;
-    locator.locate(d[0].x(), d[0].y(), d[0].z(), where);
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for(std::size_t i = 0; i < d.size(); ++i)
-    {
-      locator.locate(d[i].x(), d[i].y(), d[i].z(), where.face, where);
-      const auto q = locator.interpolate_point(where, vpm);
-      p[i] = Eigen::Vector3d(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
-      mean += p[i];
-    }
-    mean /= double(d.size());
-    double size = 0;
-    for(auto& x : p) size += (x - mean).squaredNorm();
-    size = std::sqrt(size / double(d.size()));
-    for(auto& x : p) x = (x - mean) / size;
-    return p;
-  };
+  const std::vector<Eigen::Vector3d> coarse = internal::icosphere_directions(2), fine = internal::icosphere_directions(4);
+  const std::vector<Eigen::Vector3d> coarse_a = internal::sample_surface(locate_a, vpm_a, coarse);
+  const std::vector<Eigen::Vector3d> fine_a = internal::sample_surface(locate_a, vpm_a, fine);
   auto cost = [&](const Eigen::Matrix3d& R, const std::vector<Eigen::Vector3d>& d, const std::vector<Eigen::Vector3d>& pa) {
-    std::vector<Eigen::Vector3d> rotated(d.size());
-    for(std::size_t i = 0; i < d.size(); ++i) rotated[i] = R * d[i];
-    const std::vector<Eigen::Vector3d> pb = sample(locate_b, vpm_b, rotated);
-    double sum = 0;
-    for(std::size_t i = 0; i < d.size(); ++i) sum += (pa[i] - pb[i]).squaredNorm();
-    return sum / double(d.size());
+    return internal::rotation_cost(locate_b, vpm_b, R, d, pa);
   };
-
-  // The coarse search.
-  const std::vector<Eigen::Vector3d> coarse = directions(2), fine = directions(4), axes = directions(2);
-  const std::vector<Eigen::Vector3d> coarse_a = sample(locate_a, vpm_a, coarse), fine_a = sample(locate_a, vpm_a, fine);
-  const double pi = 3.14159265358979323846;
-  std::vector<std::pair<double, Eigen::Matrix3d>> candidates;
-  for(std::size_t k = 0; k < axes.size(); ++k)
-  {
-    if(axes[k].z() < 0 || (axes[k].z() == 0 && (axes[k].y() < 0 || (axes[k].y() == 0 && axes[k].x() < 0))))
-      continue;  // the opposite axis gives the same rotations
-    for(int step = 0; step < 12; ++step)
-    {
-      const Eigen::Matrix3d R = Eigen::AngleAxisd(step * pi / 6, axes[k]).toRotationMatrix();
-      candidates.emplace_back(cost(R, coarse, coarse_a), R);
-    }
-  }
-  std::sort(candidates.begin(), candidates.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-
-  // The pattern search from the best few: rotations by +-step about the three axes.
+  const auto candidates = internal::coarse_rotations([&](const Eigen::Matrix3d& R) { return cost(R, coarse, coarse_a); });
+  // The pattern search from the best few.
   double best = HUGE_VAL;
   Eigen::Matrix3d best_R = Eigen::Matrix3d::Identity();
   for(std::size_t c = 0; c < (std::min)(candidates.size(), std::size_t(4)); ++c)
   {
     Eigen::Matrix3d R = candidates[c].second;
-    double value = cost(R, fine, fine_a);
-    for(double step = 8 * pi / 180; step > 0.06 * pi / 180; step /= 2)
-      for(bool improved = true; improved;)
-      {
-        improved = false;
-        for(int axis = 0; axis < 3 && !improved; ++axis)
-          for(double sign : {1., -1.})
-          {
-            const Eigen::Matrix3d trial = Eigen::AngleAxisd(sign * step, Eigen::Vector3d::Unit(axis)).toRotationMatrix() * R;
-            const double v = cost(trial, fine, fine_a);
-            if(v < value)
-            {
-              value = v, R = trial, improved = true;
-              break;
-            }
-          }
-      }
+    const double value = internal::refine_rotation([&](const Eigen::Matrix3d& T) { return cost(T, fine, fine_a); }, R);
     if(value < best) best = value, best_R = R;
   }
   const double residual = std::sqrt(best);

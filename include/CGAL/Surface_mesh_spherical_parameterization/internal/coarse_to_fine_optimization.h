@@ -41,6 +41,37 @@ inline std::vector<double> level_face_areas(const Spherical_system& s, const std
   return area;
 }
 
+// The area each vertex stands for on the input mesh: its third of the faces around it (before
+// the hierarchy is simplified, while every ring is the input's).
+inline std::vector<double> vertex_areas(const Collapse_hierarchy& hierarchy, const Positions& mesh)
+{
+  typedef Collapse_hierarchy::Index Index;
+  std::vector<double> lumped(mesh.size(), 0.);
+  for(std::size_t v = 0; v < mesh.size(); ++v)
+  {
+    const auto& ring = hierarchy.ring(Index(v));
+    for(std::size_t k = 0; k < ring.size(); ++k)
+    {
+      const Eigen::Vector3d& a = mesh[ring[k].vertex];
+      const Eigen::Vector3d& b = mesh[ring[k + 1 < ring.size() ? k + 1 : 0].vertex];
+      lumped[v] += (a - mesh[v]).cross(b - mesh[v]).norm() / 6;
+    }
+  }
+  return lumped;
+}
+
+// The distortion problem of a level: on the input mesh its triangles in 3D; below it, each face
+// stands for a share of its corners' lumped areas, not for its triangle in 3D (which may be a
+// sliver across the shape). False if the triangles have no area.
+inline bool level_problem(bool finest, const Spherical_system& s, const std::vector<Collapse_hierarchy::Index>& level_vertices,
+                          const Positions& mesh, const std::vector<double>& lumped, Distortion_problem& problem)
+{
+  if(!finest) return make_equilateral_problem(s.faces, level_face_areas(s, level_vertices, lumped), problem);
+  Positions level_mesh(s.n);
+  for(std::size_t i = 0; i < s.n; ++i) level_mesh[i] = mesh[level_vertices[i]];
+  return make_distortion_problem(level_mesh, s.faces, problem);
+}
+
 // Builds a map of the mesh (`rings`, the input positions `mesh`) coarse to fine on its collapse
 // hierarchy, lowering `level_energy` on every level that has grown by `growth` and `energy` on
 // the input mesh (the levels are area-balanced whatever the final energy: on the levels'
@@ -62,17 +93,9 @@ bool optimize_coarse_to_fine(std::vector<Collapse_hierarchy::Ring> rings, const 
   typedef typename Sphere_map_newton<LinearSolver>::Result Newton_result;
   const std::size_t n = rings.size();
   Collapse_hierarchy hierarchy(std::move(rings));
-  // The area each vertex of a level stands for: its third of the input faces around it, plus
-  // that of the vertices collapsed into it.
-  std::vector<double> lumped(n, 0.);
-  for(std::size_t v = 0; v < n; ++v)
-    for(std::size_t k = 0; k < hierarchy.ring(Index(v)).size(); ++k)
-    {
-      const auto& ring = hierarchy.ring(Index(v));
-      const Eigen::Vector3d& a = mesh[ring[k].vertex];
-      const Eigen::Vector3d& b = mesh[ring[k + 1 < ring.size() ? k + 1 : 0].vertex];
-      lumped[v] += (a - mesh[v]).cross(b - mesh[v]).norm() / 6;
-    }
+  // The area each vertex of a level stands for: its own, plus that of the vertices collapsed
+  // into it (given back as they are re-inserted).
+  std::vector<double> lumped = vertex_areas(hierarchy, mesh);
   if(n < 4 || !hierarchy.simplify()) return false;
   for(std::size_t rec = 0; rec < n - 4; ++rec)
     lumped[hierarchy.removed_ring_begin(rec)->vertex] += lumped[hierarchy.removed_vertex(rec)];
@@ -100,19 +123,8 @@ bool optimize_coarse_to_fine(std::vector<Collapse_hierarchy::Ring> rings, const 
     s = hierarchy.system(level_vertices, level_index);
     Positions xl(s.n);
     for(std::size_t i = 0; i < s.n; ++i) xl[i] = x[level_vertices[i]];
-    // Below the input mesh, a face stands for a share of the vertices' areas, not for its
-    // triangle in 3D (which may be a sliver across the shape).
     Distortion_problem problem;
-    bool made = false;
-    if(finest)
-    {
-      Positions level_mesh(s.n);
-      for(std::size_t i = 0; i < s.n; ++i) level_mesh[i] = mesh[level_vertices[i]];
-      made = make_distortion_problem(level_mesh, s.faces, problem);
-    }
-    else
-      made = make_equilateral_problem(s.faces, level_face_areas(s, level_vertices, lumped), problem);
-    if(!made)
+    if(!level_problem(finest, s, level_vertices, mesh, lumped, problem))
     {
       counts.profile.push_back(Optimization_level_report{s.n, 0, std::numeric_limits<double>::infinity(), 0.});
       continue;
@@ -125,6 +137,7 @@ bool optimize_coarse_to_fine(std::vector<Collapse_hierarchy::Ring> rings, const 
     for(std::size_t rec = records.first; rec < records.second; ++rec)
       inserted.push_back(level_index[hierarchy.removed_vertex(rec)]);
     auto level_stop = [&stop, &s](std::size_t steps, double e) { return stop(s.n, steps, e); };
+    const bool optimized = finest || double(s.n) >= growth * double(solved);
     Newton_result r;
     if(finest)
     {
@@ -132,12 +145,13 @@ bool optimize_coarse_to_fine(std::vector<Collapse_hierarchy::Ring> rings, const 
       r = newton.run(energy, xl, max_iterations, relative_tolerance, level_stop);
     }
     else
+    {
       newton.local_sweeps(level_energy, xl, inserted, 2);
-    if(!finest && double(s.n) >= growth * double(solved))
-      r = newton.run(level_energy, xl, level_iterations, level_tolerance, level_stop);
+      if(optimized) r = newton.run(level_energy, xl, level_iterations, level_tolerance, level_stop);
+    }
     Optimization_level_report level;
     level.vertices = s.n;
-    if(finest || double(s.n) >= growth * double(solved))
+    if(optimized)
     {
       solved = s.n;
       (finest ? counts.iterations : counts.level_iterations) += r.iterations;

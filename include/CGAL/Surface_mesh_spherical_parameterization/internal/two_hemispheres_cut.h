@@ -147,12 +147,9 @@ inline Cut_sides order_cut(const Spherical_system& s, const Face_adjacency& adj,
   return c;
 }
 
-// The automatic cut: a disk of faces grown from the lowest face along the principal axis of
-// the vertex positions, in the order of that coordinate, keeping its boundary a simple cycle,
-// until about half of the vertices are inside; then the chords of its boundary are removed
-// (the smaller piece cut off by an inner chord leaves the disk, the smaller piece cut off by an
-// outer chord joins it). Returns the marks of the boundary vertices.
-inline std::vector<char> automatic_cut(const Spherical_system& s, const Face_adjacency& adj, const Positions& p)
+// Per face, the height of its centroid along the principal axis of the vertex positions (times
+// 3, from their centroid); `lowest` gets the face of least height.
+inline std::vector<double> axis_heights(const Spherical_system& s, const Positions& p, std::size_t& lowest)
 {
   const std::size_t nf = s.faces.size();
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
@@ -162,16 +159,22 @@ inline std::vector<char> automatic_cut(const Spherical_system& s, const Face_adj
   for(const auto& q : p) covariance += (q - centroid) * (q - centroid).transpose();
   const Eigen::Vector3d axis = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvectors().col(2);
   std::vector<double> key(nf);
-  std::size_t seed = 0;
+  lowest = 0;
   for(std::size_t f = 0; f < nf; ++f)
   {
     key[f] = axis.dot(p[s.faces[f][0]] + p[s.faces[f][1]] + p[s.faces[f][2]] - 3 * centroid);
-    if(key[f] < key[seed]) seed = f;
+    if(key[f] < key[lowest]) lowest = f;
   }
+  return key;
+}
 
-  std::vector<std::size_t> valence(s.n, 0), in_disk(s.n, 0);
-  for(const auto& t : s.faces) for(std::size_t v : t) ++valence[v];
-  std::vector<char> inside(nf, 0);
+// A disk of faces grown from `seed` in the order of `key`, keeping its boundary a simple cycle,
+// until about half of the vertices are inside; the faces' marks.
+inline std::vector<char> grow_disk(const Spherical_system& s, const Face_adjacency& adj, const std::vector<double>& key,
+                                   std::size_t seed, const std::vector<std::size_t>& valence)
+{
+  std::vector<std::size_t> in_disk(s.n, 0);
+  std::vector<char> inside(s.faces.size(), 0);
   std::size_t interior = 0, boundary = 0;
   auto add = [&](std::size_t f) {
     inside[f] = 1;
@@ -201,9 +204,18 @@ inline std::vector<char> automatic_cut(const Spherical_system& s, const Face_adj
     for(int k = 0; k < 3; ++k)
       if(!inside[adj.adjacent[f][k]]) queue.push(Entry(key[adj.adjacent[f][k]], adj.adjacent[f][k]));
   }
+  return inside;
+}
 
-  // Remove chords until none is left (each step turns one chord into a boundary edge and
-  // creates no new one).
+// Removes the chords of the disk `inside` until none is left (each step turns one chord into a
+// boundary edge and creates no new one): the smaller piece cut off by an inner chord leaves the
+// disk, the smaller piece cut off by an outer chord joins it. Returns the marks of the boundary
+// vertices.
+inline std::vector<char> remove_chords(const Spherical_system& s, const Face_adjacency& adj, std::vector<char>& inside,
+                                       const std::vector<std::size_t>& valence)
+{
+  const std::size_t nf = s.faces.size();
+  std::vector<std::size_t> in_disk(s.n, 0);
   std::vector<char> on_cut(s.n, 0);
   const std::vector<char> no_wall;
   for(bool changed = true; changed;)
@@ -234,6 +246,18 @@ inline std::vector<char> automatic_cut(const Spherical_system& s, const Face_adj
     }
   }
   return on_cut;
+}
+
+// The automatic cut: a disk of faces grown from the lowest face along the principal axis of
+// the vertex positions, without its chords. Returns the marks of the boundary vertices.
+inline std::vector<char> automatic_cut(const Spherical_system& s, const Face_adjacency& adj, const Positions& p)
+{
+  std::size_t seed = 0;
+  const std::vector<double> key = axis_heights(s, p, seed);
+  std::vector<std::size_t> valence(s.n, 0);
+  for(const auto& t : s.faces) for(std::size_t v : t) ++valence[v];
+  std::vector<char> inside = grow_disk(s, adj, key, seed, valence);
+  return remove_chords(s, adj, inside, valence);
 }
 
 } // namespace internal
