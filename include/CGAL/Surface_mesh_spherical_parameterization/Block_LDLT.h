@@ -702,7 +702,7 @@ private:
   bool numeric()
   {
     const Index nb = static_cast<Index>(m_first.size());
-    const int threads = m_task_parent.empty() || nb < m_parallel_blocks ? 1 : internal::available_threads();
+    const int threads = m_task_parent.empty() ? 1 : internal::available_threads();  // see schedule()
     if(threads == 1)
     {
       Workspace ws(nb);

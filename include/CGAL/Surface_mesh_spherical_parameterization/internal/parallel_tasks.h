@@ -37,7 +37,7 @@ inline int& local_thread_limit()
 // The threads that parallel code started by the calling thread may use.
 inline int available_threads()
 {
-  const unsigned cores = std::thread::hardware_concurrency();
+  static const unsigned cores = std::thread::hardware_concurrency();  // a system call: asked once
   int threads = cores > 0 ? int(cores) : 1;
   if(const int global = global_thread_limit().load()) threads = global;
   if(const int local = local_thread_limit()) threads = (std::min)(threads, local);
@@ -56,43 +56,6 @@ private:
   int m_saved;
 };
 
-// Calls task(i) for every i < count, on at most `threads` threads (the calling one among
-// them), each thread taking the next index not yet taken. The tasks must not depend on each
-// other's order; the first exception thrown is rethrown once all threads have stopped.
-template <typename Task>
-void run_tasks(std::size_t count, int threads, Task task)
-{
-  const std::size_t workers = (std::min)(count, std::size_t((std::max)(threads, 1)));
-  if(workers <= 1)
-  {
-    for(std::size_t i = 0; i < count; ++i) task(i);
-    return;
-  }
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> failed{false};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto work = [&] {
-    for(std::size_t i; !failed.load() && (i = next.fetch_add(1)) < count;)
-      try
-      {
-        task(i);
-      }
-      catch(...)
-      {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if(!error) error = std::current_exception();
-        failed = true;
-      }
-  };
-  std::vector<std::thread> pool;
-  pool.reserve(workers - 1);
-  for(std::size_t k = 1; k < workers; ++k) pool.emplace_back(work);
-  work();
-  for(std::thread& t : pool) t.join();
-  if(error) std::rethrow_exception(error);
-}
-
 // Calls task(i, worker) for every i < parent.size(), each after the tasks whose parent it is
 // (parent[i] > i, or -1 for a root), on at most `threads` threads; `worker` < threads names the
 // thread, for its work space. Stops at the first task that returns false (then returns false)
@@ -101,7 +64,8 @@ template <typename Task>
 bool run_task_tree(const std::vector<std::ptrdiff_t>& parent, int threads, Task task)
 {
   const std::size_t n = parent.size();
-  if(threads <= 1 || n <= 1)
+  threads = int((std::min)(n, std::size_t((std::max)(threads, 1))));
+  if(threads <= 1)
   {
     for(std::size_t i = 0; i < n; ++i)
       if(!task(i, 0)) return false;
@@ -154,6 +118,17 @@ bool run_task_tree(const std::vector<std::ptrdiff_t>& parent, int threads, Task 
   for(std::thread& t : pool) t.join();
   if(error) std::rethrow_exception(error);
   return !failed;
+}
+
+// Calls task(i) for every i < count, on at most `threads` threads (the calling one among
+// them), in any order; the first exception thrown is rethrown once all threads have stopped.
+template <typename Task>
+void run_tasks(std::size_t count, int threads, Task task)
+{
+  run_task_tree(std::vector<std::ptrdiff_t>(count, -1), threads, [&](std::size_t i, int) {
+    task(i);
+    return true;
+  });
 }
 
 // Loops over n items cut into chunks of a fixed size, whatever the threads, so that callers
